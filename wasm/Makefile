@@ -1,0 +1,64 @@
+# Builds the C++ core twice for the browser (plain memory, and shared memory for
+# cross-origin isolated pages) and once natively. Incremental: only changed sources
+# are recompiled.
+#   make            the two WebAssembly modules, into web/public/wasm/
+#   make native     a native static library with sanitizers (build/native/)
+
+SRCS := $(shell find src -name '*.cpp' | sort)
+OUT  := ../web/public/wasm
+INC  := build/include
+
+# Emscripten must not see /usr/include (it would take the host's libc headers), so
+# GLM is reached through a folder that holds only a link to it.
+GLM_DIR ?= /usr/include/glm
+CXXFLAGS_COMMON := -std=c++17 -O3 -Wall -Wextra -Isrc -I$(INC) -fno-exceptions -fno-rtti -DGLM_FORCE_XYZW_ONLY
+EMFLAGS := -msimd128
+LDFLAGS_WEB := -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web,worker -sALLOW_MEMORY_GROWTH \
+  -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=2GB -sFILESYSTEM=0 \
+  -sEXPORTED_RUNTIME_METHODS=['UTF8ToString','stringToUTF8','lengthBytesUTF8'] \
+  -sEXPORTED_FUNCTIONS=['_malloc','_free']
+
+# emcc is run with Debian's acorn on the module path (see README).
+EMCXX := NODE_PATH=/usr/share/nodejs:$(NODE_PATH) em++
+
+OBJ_ST := $(SRCS:src/%.cpp=build/st/%.o)
+OBJ_MT := $(SRCS:src/%.cpp=build/mt/%.o)
+OBJ_NV := $(SRCS:src/%.cpp=build/native/%.o)
+
+all: $(OUT)/easel.mjs $(OUT)/easel-mt.mjs
+st: $(OUT)/easel.mjs
+
+$(INC)/glm:
+	@mkdir -p $(INC)
+	ln -sfn $(GLM_DIR) $(INC)/glm
+
+build/st/%.o: src/%.cpp | $(INC)/glm
+	@mkdir -p $(dir $@)
+	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -MMD -MP -c $< -o $@
+
+build/mt/%.o: src/%.cpp | $(INC)/glm
+	@mkdir -p $(dir $@)
+	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -pthread -MMD -MP -c $< -o $@
+
+build/native/%.o: src/%.cpp
+	@mkdir -p $(dir $@)
+	$(CXX) $(CXXFLAGS_COMMON) -O1 -g -fsanitize=address,undefined -MMD -MP -c $< -o $@
+
+$(OUT)/easel.mjs: $(OBJ_ST)
+	@mkdir -p $(OUT)
+	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) $(LDFLAGS_WEB) $^ -o $@
+
+# Shared memory lets the page read finished frames in place (see DESIGN.md, Threads).
+$(OUT)/easel-mt.mjs: $(OBJ_MT)
+	@mkdir -p $(OUT)
+	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -pthread -sPTHREAD_POOL_SIZE=0 $(LDFLAGS_WEB) $^ -o $@
+
+native: build/native/libeasel.a
+build/native/libeasel.a: $(OBJ_NV)
+	ar rcs $@ $^
+
+clean:
+	rm -rf build $(OUT)
+
+.PHONY: all st native clean
+-include $(OBJ_ST:.o=.d) $(OBJ_MT:.o=.d) $(OBJ_NV:.o=.d)
