@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "pipeline/pipeline.h"
 #include "scene/loaders.h"
 #include "scene/scene.h"
 #include "scene/shapes.h"
@@ -21,8 +22,10 @@ using namespace easel;
 
 namespace {
 
-Scene g_scene;
+Pipeline g_pipeline;
+Scene& g_scene = g_pipeline.scene;
 std::string g_error;
+int g_lastStage = -2;  // -2: between frames; -1: frame begun, no stage run yet
 
 int fail(std::string message) {
   g_error = std::move(message);
@@ -32,6 +35,38 @@ int fail(std::string message) {
 template <class T>
 const T* data_or_null(const std::vector<T>& v) {
   return v.empty() ? nullptr : v.data();
+}
+
+bool in_frame() { return g_lastStage != -2; }
+
+// Options may change only between frames: a frame's streams are sized for its options.
+bool between_frames(const char* what) {
+  if (!in_frame()) return true;
+  fail(std::string(what) + ": cannot change options while a frame is being drawn");
+  return false;
+}
+
+bool finite(const float* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+std::string vec_text(const float* v) {
+  return "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + ")";
+}
+
+const char* kAxis[3] = {"x", "y", "z"};
+
+// The first non-finite value of a stream, as "name[i] (vertex v, axis)", or "".
+std::string first_non_finite(const char* name, const float* a, uint32_t vertices, int width) {
+  for (uint64_t i = 0; i < uint64_t(vertices) * width; ++i) {
+    if (std::isfinite(a[i])) continue;
+    std::string axis = width == 3 ? std::string(", ") + kAxis[i % 3] : "";
+    return std::string(name) + "[" + std::to_string(i) + "] is " + (std::isnan(a[i]) ? "NaN" : "infinite") +
+           " (vertex " + std::to_string(i / width) + axis + ")";
+  }
+  return "";
 }
 
 const Mesh& current_mesh() {
@@ -46,6 +81,7 @@ EXPORT const char* easel_last_error() { return g_error.c_str(); }
 // ---- Models ---------------------------------------------------------------
 
 EXPORT int easel_load_shape(const char* name, int tessellation) {
+  if (!between_frames("load_shape")) return -1;
   if (!name) return fail("load_shape: no name given");
   if (tessellation < 0 || tessellation > 256)
     return fail("load_shape: tessellation " + std::to_string(tessellation) + " is outside 0..256");
@@ -56,6 +92,7 @@ EXPORT int easel_load_shape(const char* name, int tessellation) {
 }
 
 EXPORT int easel_load_model(const uint8_t* bytes, uint32_t size) {
+  if (!between_frames("load_model")) return -1;
   if (!bytes && size) return fail("load_model: no data");
   Mesh mesh;
   LoadError error;
@@ -71,3 +108,264 @@ EXPORT const float* easel_mesh_normals() { return data_or_null(current_mesh().no
 EXPORT const float* easel_mesh_colors() { return data_or_null(current_mesh().colors); }
 EXPORT const float* easel_mesh_uvs() { return data_or_null(current_mesh().uvs); }
 EXPORT const uint32_t* easel_mesh_indices() { return data_or_null(current_mesh().indices); }
+
+// A mesh handed over from JavaScript: every value is checked here, once.
+EXPORT int easel_load_mesh(const float* positions, uint32_t vertices, const uint32_t* indices, uint32_t triangles,
+                           const float* normals, const float* colors, const float* uvs) {
+  if (!between_frames("loadMesh")) return -1;
+  constexpr uint32_t kMax = 1u << 26;
+  if (vertices == 0 || !positions) return fail("loadMesh: positions is empty");
+  if (triangles == 0 || !indices) return fail("loadMesh: indices is empty");
+  if (vertices > kMax || triangles > kMax)
+    return fail("loadMesh: " + std::to_string(vertices) + " vertices and " + std::to_string(triangles) +
+                " triangles is more than the limit of " + std::to_string(kMax));
+  struct Named { const char* name; const float* data; int width; };
+  for (Named s : {Named{"positions", positions, 3}, Named{"normals", normals, 3}, Named{"colors", colors, 3}, Named{"uvs", uvs, 2}}) {
+    if (!s.data) continue;
+    std::string bad = first_non_finite(s.name, s.data, vertices, s.width);
+    if (!bad.empty()) return fail("loadMesh: " + bad);
+  }
+  for (uint64_t i = 0; i < uint64_t(triangles) * 3; ++i)
+    if (indices[i] >= vertices)
+      return fail("loadMesh: indices[" + std::to_string(i) + "] = " + std::to_string(indices[i]) +
+                  " is past the last vertex (the mesh has " + std::to_string(vertices) + " vertices)");
+  if (colors)
+    for (uint64_t i = 0; i < uint64_t(vertices) * 3; ++i)
+      if (colors[i] < 0 || colors[i] > 1)
+        return fail("loadMesh: colors[" + std::to_string(i) + "] = " + std::to_string(colors[i]) + " is outside 0..1");
+  Mesh mesh;
+  mesh.positions.assign(positions, positions + size_t(vertices) * 3);
+  mesh.indices.assign(indices, indices + size_t(triangles) * 3);
+  if (normals) mesh.normals.assign(normals, normals + size_t(vertices) * 3);
+  if (colors) mesh.colors.assign(colors, colors + size_t(vertices) * 3);
+  if (uvs) mesh.uvs.assign(uvs, uvs + size_t(vertices) * 2);
+  g_scene.setSingle(std::move(mesh));
+  return 0;
+}
+
+// ---- Scene objects --------------------------------------------------------
+
+EXPORT uint32_t easel_object_count() { return uint32_t(g_scene.objects.size()); }
+
+// Adds another object showing the first object's mesh; returns its number or -1.
+EXPORT int easel_add_object() {
+  if (!between_frames("add_object")) return -1;
+  if (g_scene.objects.empty()) return fail("add_object: the scene has no mesh yet");
+  g_scene.objects.push_back(SceneObject{g_scene.objects[0].mesh, {}, {}});
+  g_scene.touch();
+  return int(g_scene.objects.size() - 1);
+}
+
+EXPORT int easel_set_object_transform(uint32_t object, const float* scale, const float* rotate, const float* translate) {
+  if (!between_frames("set_object_transform")) return -1;
+  if (object >= g_scene.objects.size()) return fail("set_object_transform: no object " + std::to_string(object));
+  if (!scale || !rotate || !translate || !finite(scale, 3) || !finite(rotate, 3) || !finite(translate, 3))
+    return fail("set_object_transform: scale, rotate and translate must be three finite numbers each");
+  ObjectTransform& t = g_scene.objects[object].object;
+  t.scale = glm::vec3(scale[0], scale[1], scale[2]);
+  t.rotate = glm::vec3(rotate[0], rotate[1], rotate[2]);
+  t.translate = glm::vec3(translate[0], translate[1], translate[2]);
+  return 0;
+}
+
+EXPORT int easel_set_world_transform(uint32_t object, const float* rotate, const float* translate) {
+  if (!between_frames("set_world_transform")) return -1;
+  if (object >= g_scene.objects.size()) return fail("set_world_transform: no object " + std::to_string(object));
+  if (!rotate || !translate || !finite(rotate, 3) || !finite(translate, 3))
+    return fail("set_world_transform: rotate and translate must be three finite numbers each");
+  WorldTransform& t = g_scene.objects[object].world;
+  t.rotate = glm::vec3(rotate[0], rotate[1], rotate[2]);
+  t.translate = glm::vec3(translate[0], translate[1], translate[2]);
+  return 0;
+}
+
+// Bounds of the scene in world space: min x y z, max x y z.
+EXPORT void easel_scene_bounds(float* out) {
+  Bounds b = g_scene.worldBounds();
+  for (int i = 0; i < 3; ++i) {
+    out[i] = b.min[i];
+    out[3 + i] = b.max[i];
+  }
+}
+
+// ---- Options --------------------------------------------------------------
+
+EXPORT int easel_set_size(int width, int height) {
+  if (!between_frames("set_size")) return -1;
+  if (width < 1 || height < 1 || width > 4096 || height > 4096)
+    return fail("size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1..4096 on a side");
+  g_pipeline.options.width = width;
+  g_pipeline.options.height = height;
+  return 0;
+}
+
+namespace {
+template <class Enum>
+int set_enum(const char* what, int value, int count, Enum& field) {
+  if (!between_frames(what)) return -1;
+  if (value < 0 || value >= count)
+    return fail(std::string(what) + ": " + std::to_string(value) + " is not one of 0.." + std::to_string(count - 1));
+  field = Enum(value);
+  return 0;
+}
+}  // namespace
+
+EXPORT int easel_set_shading(int s) { return set_enum("set_shading", s, 6, g_pipeline.options.shading); }
+EXPORT int easel_set_raster(int r) { return set_enum("set_raster", r, 2, g_pipeline.options.raster); }
+EXPORT int easel_set_debug(int d) { return set_enum("set_debug", d, 5, g_pipeline.options.debug); }
+EXPORT int easel_set_zbuffer(int on) { return set_enum("set_zbuffer", on, 2, g_pipeline.options.zbuffer); }
+EXPORT int easel_set_cull(int on) { return set_enum("set_cull", on, 2, g_pipeline.options.cull); }
+
+EXPORT int easel_set_background(uint32_t rgba) {
+  if (!between_frames("set_background")) return -1;
+  g_pipeline.options.background = rgba;
+  return 0;
+}
+
+// near = far = 0 fits them to the scene; orthoHeight 0 takes what fovY sees at the target.
+EXPORT int easel_set_camera(const float* eye, const float* target, const float* up, float fovY, float orthoHeight,
+                            float near, float far, int projection) {
+  if (!between_frames("set_camera")) return -1;
+  if (!eye || !target || !up || !finite(eye, 3) || !finite(target, 3) || !finite(up, 3))
+    return fail("camera: eye, target and up must be three finite numbers each");
+  glm::vec3 e(eye[0], eye[1], eye[2]), t(target[0], target[1], target[2]), u(up[0], up[1], up[2]);
+  glm::vec3 d = t - e;
+  if (!(glm::length(d) > 0)) return fail("camera: eye and target are the same point " + vec_text(eye));
+  if (!(glm::length(glm::cross(d, u)) > 1e-6f * glm::length(d) * glm::length(u)))
+    return fail("camera: up " + vec_text(up) + " is zero or parallel to the view direction");
+  if (!(fovY > 0 && fovY < 180)) return fail("camera: fovY " + std::to_string(fovY) + " is outside (0, 180) degrees");
+  if (!(orthoHeight >= 0 && std::isfinite(orthoHeight))) return fail("camera: orthoHeight must be 0 or positive");
+  bool fit = near == 0 && far == 0;
+  if (!fit && !(near > 0 && far > near && std::isfinite(far)))
+    return fail("camera: near " + std::to_string(near) + " and far " + std::to_string(far) +
+                " must satisfy 0 < near < far (or both be 0 to fit the scene)");
+  if (projection < 0 || projection > 1) return fail("camera: projection must be 0 (perspective) or 1 (orthographic)");
+  Camera& c = g_pipeline.options.camera;
+  for (int i = 0; i < 3; ++i) {
+    c.eye[i] = eye[i];
+    c.target[i] = target[i];
+    c.up[i] = up[i];
+  }
+  c.fovY = fovY;
+  c.orthoHeight = orthoHeight;
+  c.near = near;
+  c.far = far;
+  c.projection = Projection(projection);
+  return 0;
+}
+
+// ---- Textures from JavaScript ---------------------------------------------
+
+EXPORT int easel_set_texture_rgba(const uint8_t* rgba, int width, int height) {
+  if (!between_frames("set_texture")) return -1;
+  if (!rgba || width < 1 || height < 1 || width > 8192 || height > 8192)
+    return fail("set_texture: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1..8192 on a side");
+  Texture& t = g_scene.texture;
+  t.width = width;
+  t.height = height;
+  t.texels.resize(size_t(width) * height);
+  std::memcpy(t.texels.data(), rgba, t.texels.size() * 4);
+  g_scene.heightMap = height_from_luminance(t);
+  return 0;
+}
+
+EXPORT int easel_set_sampler(int filter, int wrap) {
+  if (!between_frames("set_sampler")) return -1;
+  if (filter < 0 || filter > 1 || wrap < 0 || wrap > 1)
+    return fail("set_sampler: filter must be 0 (nearest) or 1 (bilinear), wrap 0 (repeat) or 1 (clamp)");
+  g_scene.texture.filter = Filter(filter);
+  g_scene.texture.wrap = Wrap(wrap);
+  return 0;
+}
+
+// ---- Frames ---------------------------------------------------------------
+// A frame is begin, the stages in order (the page may skip one and run its own
+// code in its place), end.
+
+EXPORT int easel_frame_begin(int target) {
+  if (in_frame()) return fail("frame_begin: the previous frame has not ended");
+  if (target < 0 || target > 1) return fail("frame_begin: target must be 0 or 1");
+  g_pipeline.beginFrame(target);
+  g_lastStage = -1;
+  return 0;
+}
+
+EXPORT int easel_run_stage(int stage) {
+  if (!in_frame()) return fail("run_stage: no frame begun");
+  if (stage < 0 || stage >= kStageCount) return fail("run_stage: no stage " + std::to_string(stage));
+  if (stage <= g_lastStage) return fail("run_stage: stage " + std::to_string(stage) + " has already run this frame");
+  g_pipeline.runStage(Stage(stage));
+  g_lastStage = stage;
+  return 0;
+}
+
+EXPORT int easel_frame_end() {
+  if (!in_frame()) return fail("frame_end: no frame begun");
+  g_pipeline.endFrame();
+  g_lastStage = -2;
+  return 0;
+}
+
+EXPORT int easel_render(int target) {
+  if (easel_frame_begin(target)) return -1;
+  for (int s = 0; s < kStageCount; ++s) g_pipeline.runStage(Stage(s));
+  g_lastStage = kStageCount - 1;
+  return easel_frame_end();
+}
+
+EXPORT uint32_t* easel_color_buffer(int target) { return target == 1 ? g_pipeline.colorBuffer(1) : g_pipeline.colorBuffer(0); }
+EXPORT const float* easel_depth_buffer() { return g_pipeline.frame().target.depth; }
+EXPORT const uint16_t* easel_overdraw_buffer() { return g_pipeline.frame().target.overdraw; }
+EXPORT int easel_width() { return g_pipeline.options.width; }
+EXPORT int easel_height() { return g_pipeline.options.height; }
+
+EXPORT uint32_t easel_stat_triangles_in() { return g_pipeline.stats().trianglesIn; }
+EXPORT uint32_t easel_stat_triangles_drawn() { return g_pipeline.stats().trianglesDrawn; }
+EXPORT double easel_stat_pixels_written() { return g_pipeline.stats().pixelsWritten; }
+EXPORT uint32_t easel_stat_allocations() { return g_pipeline.stats().allocations; }
+EXPORT uint32_t easel_stat_streams() { return g_pipeline.stats().streams; }
+EXPORT double easel_heap_bytes() {
+#ifdef __EMSCRIPTEN__
+  return double(__builtin_wasm_memory_size(0)) * 65536.0;
+#else
+  return 0;
+#endif
+}
+
+// A vertex stream of the frame in progress, by its StreamBit number (0 position,
+// 1 normal, 2 color, 3 uv, 4 tangent): its first float and its length in floats.
+namespace {
+const Stream<float>* vertex_stream(int bit) {
+  Frame& f = g_pipeline.frame();
+  const Stream<float>* s[] = {&f.position, &f.normal, &f.color, &f.uv, &f.tangent};
+  return bit >= 0 && bit < 5 ? s[bit] : nullptr;
+}
+}  // namespace
+EXPORT const float* easel_stream(int bit) { return vertex_stream(bit) ? data_or_null(*vertex_stream(bit)) : nullptr; }
+EXPORT uint32_t easel_stream_length(int bit) { return vertex_stream(bit) ? uint32_t(vertex_stream(bit)->size()) : 0; }
+
+// The screen stage's output, for a raster stage written in JavaScript.
+EXPORT uint32_t easel_screen_vertex_count() { return uint32_t(g_pipeline.frame().screenZ.size()); }
+EXPORT uint32_t easel_draw_count() { return uint32_t(g_pipeline.frame().drawIds.size()); }
+EXPORT const uint32_t* easel_draw_tris() { return data_or_null(g_pipeline.frame().drawTris); }
+EXPORT const uint32_t* easel_draw_ids() { return data_or_null(g_pipeline.frame().drawIds); }
+EXPORT const int32_t* easel_screen_xy() { return data_or_null(g_pipeline.frame().screenXY); }
+EXPORT const float* easel_face_colors() { return data_or_null(g_pipeline.frame().faceColor); }
+EXPORT const float* easel_vertex_colors() { return data_or_null(g_pipeline.frame().color); }
+
+// ---- Textures ----
+// The procedural textures (checker, bricks, noise), size x size texels. The sampler
+// settings of the current texture are kept.
+
+EXPORT int easel_make_texture(const char* name, int size) {
+  if (!between_frames("make_texture")) return -1;
+  if (!name) return fail("make_texture: no name given");
+  if (size < 1 || size > 4096) return fail("make_texture: size " + std::to_string(size) + " is outside 1..4096");
+  if (!make_texture(name, size, g_scene.texture)) return fail(std::string("unknown texture '") + name + "'");
+  g_scene.heightMap = height_from_luminance(g_scene.texture);
+  return 0;
+}
+
+EXPORT const uint32_t* easel_texture_texels() { return data_or_null(g_scene.texture.texels); }
+EXPORT int easel_texture_width() { return g_scene.texture.width; }
+EXPORT int easel_texture_height() { return g_scene.texture.height; }

@@ -25,6 +25,18 @@ using Stream = std::vector<T>;
 
 struct TriangleList;
 
+// Sizes a stream to n entries when a stage needs it, keeping its capacity; frees it
+// when none does, so the heap holds only the streams the scene needs.
+template <class T>
+T* fit_stream(Stream<T>& s, size_t n, bool needed) {
+  if (!needed) {
+    Stream<T>().swap(s);
+    return nullptr;
+  }
+  s.resize(n);
+  return s.data();
+}
+
 struct Frame {
   const TriangleList* list = nullptr;  // the scene's triangles, in object space
   const Options* options = nullptr;
@@ -41,6 +53,7 @@ struct Frame {
   // Triangle streams.
   Stream<float> faceColor;   // lit r g b per triangle (flat shading, 3 per triangle)
   Stream<uint32_t> visible;  // triangles kept by culling, in draw order (view stage)
+  Stream<uint64_t> sortKeys; // painter's algorithm: depth key and triangle, per visible triangle
 
   // Screen stage output, per screen vertex (V plus clip vertices).
   Stream<int32_t> screenXY;   // x y in 24.8 fixed point pixels: snapped to 1/256
@@ -49,11 +62,12 @@ struct Frame {
   Stream<uint32_t> drawTris;  // 3 screen vertex numbers per triangle to raster, in order
   Stream<uint32_t> drawIds;   // the list triangle each drawn triangle came from
   Stream<float> lines;        // wireframe: x0 y0 z0 x1 y1 z1 per segment, clipped to the viewport
+  Stream<float> clip;         // x y z w clip coordinates per screen vertex (screen stage)
 
   // Per-frame constants, set by the view stage.
   glm::mat4 viewMatrix{1.0f};
   glm::mat4 projMatrix{1.0f};
-  Lights lights;       // in view space
+  Lights lights;       // world space until the view stage turns them into view space
   Material material;
   const Texture* texture = nullptr;   // null when the scene has none
   const float* heightMap = nullptr;   // texture-sized heights in [0, 1], for bump

@@ -55,6 +55,11 @@ void Scene::setSingle(Mesh&& mesh) {
   touch();
 }
 
+bool Scene::hasColors() const {
+  return !objects.empty() &&
+         std::all_of(objects.begin(), objects.end(), [&](const SceneObject& o) { return !meshes[o.mesh].colors.empty(); });
+}
+
 Bounds Scene::worldBounds() const {
   Bounds all{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
   for (const SceneObject& o : objects) {

@@ -51,6 +51,7 @@ struct Scene {
   // Replaces everything with one object showing `mesh`, centred at the origin.
   void setSingle(Mesh&& mesh);
   Bounds worldBounds() const;
+  bool hasColors() const;  // every object's mesh carries vertex colours
   void touch() { ++version; }
 };
 

@@ -1,0 +1,120 @@
+#include "pipeline/pipeline.h"
+
+#include <algorithm>
+
+#include "core/allocations.h"
+#include "pipeline/raster/raster.h"
+#include "pipeline/stages.h"
+
+namespace easel {
+
+namespace {
+
+bool needs_normals(const Options& o) {
+  return o.debug == Debug::Normals ||
+         (o.shading != Shading::Wireframe && o.shading != Shading::Flat);
+}
+
+}  // namespace
+
+uint32_t Pipeline::neededStreams() const {
+  const Options& o = options;
+  uint32_t s = kPosition;
+  if (needs_normals(o)) s |= kNormal;
+  bool litPerVertex = o.shading == Shading::Gouraud || o.shading == Shading::Textured;
+  bool modelColors = scene.hasColors() && o.shading != Shading::Wireframe;
+  if (litPerVertex || o.shading == Shading::Flat || modelColors) s |= kColor;
+  if (o.shading == Shading::Textured || o.shading == Shading::Bump) s |= kUV;
+  if (o.shading == Shading::Bump) s |= kTangent | kNormal | kUV;
+  if (o.zbuffer && o.shading != Shading::Wireframe && o.debug != Debug::Overdraw) s |= kDepth;
+  return s;
+}
+
+// Near and far from the scene's bounding sphere, when the camera leaves them open.
+void Pipeline::fitCamera() {
+  fitted_ = options;
+  Camera& c = fitted_.camera;
+  if (c.near > 0 && c.far > c.near) return;
+  Bounds b = scene.worldBounds();
+  float r = std::max(b.radius(), 1e-30f);
+  float d = glm::length(glm::vec3(c.eye[0], c.eye[1], c.eye[2]) - b.center());
+  c.far = (d + r) * 1.01f;
+  // A near plane too close wastes depth precision; inside the bounds keep a small one.
+  c.near = std::max(d - r, 0.0f) * 0.99f;
+  c.near = std::max(c.near, c.far * 1e-4f);
+}
+
+// Every vertex stream the stages need, sized to the list before any stage runs, so
+// that a stage replaced by the page's own code finds them ready.
+void Pipeline::sizeStreams(uint32_t streams) {
+  const size_t V = list_.vertexCount();
+  const Shading s = options.shading;
+  Frame& f = frame_;
+  fit_stream(f.position, 3 * V, true);
+  fit_stream(f.normal, 3 * V, streams & kNormal);
+  fit_stream(f.tangent, 3 * V, streams & kTangent);
+  fit_stream(f.uv, 2 * V, streams & kUV);
+  // Flat shading lights faces: it needs vertex colours only when the model has them.
+  const bool perVertex = s == Shading::Gouraud || s == Shading::Textured || list_.hasColors();
+  fit_stream(f.color, 3 * V, (streams & kColor) && perVertex);
+}
+
+void Pipeline::sizeTargets(uint32_t streams) {
+  const size_t pixels = size_t(options.width) * options.height;
+  Framebuffer& t = frame_.target;
+  t.width = options.width;
+  t.height = options.height;
+  t.depth = fit_stream(depth_, pixels, streams & kDepth);
+  t.overdraw = fit_stream(overdraw_, pixels, options.debug == Debug::Overdraw);
+  for (Stream<uint32_t>& c : color_) c.resize(pixels);
+}
+
+void Pipeline::beginFrame(int target) {
+  allocationsAtBegin_ = allocation_count();
+  const uint32_t streams = neededStreams();
+  list_.assemble(scene, streams);
+  fitCamera();
+  frame_.list = &list_;
+  frame_.options = &fitted_;
+  frame_.streams = streams;
+  frame_.material = scene.material;
+  frame_.lights = scene.lights;
+  frame_.texture = scene.texture.empty() ? nullptr : &scene.texture;
+  frame_.heightMap = scene.heightMap.empty() ? nullptr : scene.heightMap.data();
+  sizeStreams(streams);
+  sizeTargets(streams);
+  Framebuffer& t = frame_.target;
+  t.color = color_[target].data();
+  const size_t pixels = size_t(t.width) * t.height;
+  std::fill(t.color, t.color + pixels, options.background);
+  if (t.depth) std::fill(t.depth, t.depth + pixels, 1.0f);
+  if (t.overdraw) std::fill(t.overdraw, t.overdraw + pixels, uint16_t(0));
+  frame_.trianglesIn = list_.triangleCount();
+  frame_.trianglesDrawn = 0;
+  frame_.pixelsWritten = 0;
+}
+
+void Pipeline::runStage(Stage stage) {
+  switch (stage) {
+    case Stage::Object: return stage_object(frame_);
+    case Stage::World: return stage_world(frame_);
+    case Stage::View: return stage_view(frame_);
+    case Stage::Screen: return stage_screen(frame_);
+    case Stage::Raster:
+      if (options.shading == Shading::Wireframe) raster_wire(frame_);
+      else if (options.raster == RasterVariant::DDA) raster_dda(frame_);
+      else raster_halfspace(frame_);
+      if (frame_.target.overdraw) resolve_overdraw(frame_);
+      return;
+  }
+}
+
+void Pipeline::endFrame() {
+  stats_.trianglesIn = frame_.trianglesIn;
+  stats_.trianglesDrawn = frame_.trianglesDrawn;
+  stats_.pixelsWritten = double(frame_.pixelsWritten);
+  stats_.streams = frame_.streams;
+  stats_.allocations = uint32_t(allocation_count() - allocationsAtBegin_);
+}
+
+}  // namespace easel

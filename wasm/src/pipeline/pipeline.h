@@ -1,0 +1,53 @@
+// The pipeline: owns the frame's streams and framebuffers, decides which streams
+// the active stages need, and runs the stages.
+#pragma once
+#include <cstdint>
+
+#include "pipeline/frame.h"
+#include "pipeline/options.h"
+#include "scene/scene.h"
+
+namespace easel {
+
+struct FrameStats {
+  uint32_t trianglesIn = 0, trianglesDrawn = 0;
+  double pixelsWritten = 0;
+  uint32_t allocations = 0;  // heap allocations during the last frame
+  uint32_t streams = 0;      // StreamBit set that existed in the last frame
+};
+
+class Pipeline {
+ public:
+  Options options;
+  Scene scene;
+
+  // Assembles the triangle list, sizes the streams the options need and clears
+  // colour buffer `target` (0 or 1), depth and overdraw.
+  void beginFrame(int target);
+  void runStage(Stage stage);
+  void endFrame();
+
+  const FrameStats& stats() const { return stats_; }
+  uint32_t* colorBuffer(int target) { return color_[target].data(); }
+  const Frame& frame() const { return frame_; }
+  Frame& frame() { return frame_; }
+
+  // The streams the active stages read or write, from the options and the scene.
+  uint32_t neededStreams() const;
+
+ private:
+  void sizeStreams(uint32_t streams);
+  void sizeTargets(uint32_t streams);
+  void fitCamera();
+
+  TriangleList list_;
+  Frame frame_;
+  Stream<uint32_t> color_[2];
+  Stream<float> depth_;
+  Stream<uint16_t> overdraw_;
+  FrameStats stats_;
+  uint64_t allocationsAtBegin_ = 0;
+  Options fitted_;  // the options with near/far fitted to the scene
+};
+
+}  // namespace easel

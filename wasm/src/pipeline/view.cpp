@@ -1,0 +1,131 @@
+// The view stage: the camera transform, back-face culling, the painter's sort and
+// per-face or per-vertex lighting (A4, A8). The eye sits at the origin looking
+// down -z afterwards.
+#include <algorithm>
+#include <cstring>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "pipeline/stages.h"
+#include "pipeline/transform.h"
+#include "scene/scene.h"
+
+namespace easel {
+
+namespace {
+
+glm::vec3 vec(const float* a) { return {a[0], a[1], a[2]}; }
+glm::vec3 at(const Stream<float>& s, uint32_t v) { return vec(s.data() + 3 * v); }
+
+glm::mat4 look_at(const Camera& c) { return glm::lookAt(vec(c.eye), vec(c.target), vec(c.up)); }
+
+void lights_to_view(Lights& lights, const glm::mat4& view) {
+  for (int i = 0; i < lights.count; ++i) {
+    Light& l = lights.light[i];
+    l.vector = l.kind == LightKind::Directional ? glm::normalize(glm::mat3(view) * l.vector)
+                                                : glm::vec3(view * glm::vec4(l.vector, 1.0f));
+  }
+}
+
+// Seen from the eye, a front face winds counter-clockwise: its normal points back
+// towards the eye. Perspective: the eye is at the origin; orthographic: along +z.
+bool front_facing(const glm::vec3& p0, const glm::vec3& n, Projection projection) {
+  return projection == Projection::Perspective ? glm::dot(n, p0) < 0 : n.z > 0;
+}
+
+void cull(Frame& f) {
+  const uint32_t* idx = f.list->indices.data();
+  const uint32_t T = f.list->triangleCount();
+  f.visible.resize(T);
+  uint32_t kept = 0;
+  if (!f.options->cull) {
+    for (uint32_t t = 0; t < T; ++t) f.visible[t] = t;
+    return;
+  }
+  const Projection projection = f.options->camera.projection;
+  for (uint32_t t = 0; t < T; ++t) {
+    glm::vec3 p0 = at(f.position, idx[3 * t]);
+    glm::vec3 n = glm::cross(at(f.position, idx[3 * t + 1]) - p0, at(f.position, idx[3 * t + 2]) - p0);
+    if (front_facing(p0, n, projection)) f.visible[kept++] = t;
+  }
+  f.visible.resize(kept);
+}
+
+// Floats ordered as unsigned integers: flip all bits of negatives, the sign of the rest.
+uint32_t orderable(float x) {
+  uint32_t u;
+  std::memcpy(&u, &x, 4);
+  return (u & 0x80000000u) ? ~u : u | 0x80000000u;
+}
+
+// Painter's algorithm: farthest first, by the centroid's depth (view z is negative
+// in front of the eye, so ascending z is back to front).
+void painter_sort(Frame& f) {
+  const uint32_t* idx = f.list->indices.data();
+  f.sortKeys.resize(f.visible.size());
+  for (size_t i = 0; i < f.visible.size(); ++i) {
+    uint32_t t = f.visible[i];
+    float z = f.position[3 * idx[3 * t] + 2] + f.position[3 * idx[3 * t + 1] + 2] + f.position[3 * idx[3 * t + 2] + 2];
+    f.sortKeys[i] = uint64_t(orderable(z)) << 32 | t;
+  }
+  std::sort(f.sortKeys.begin(), f.sortKeys.end());
+  for (size_t i = 0; i < f.visible.size(); ++i) f.visible[i] = uint32_t(f.sortKeys[i]);
+}
+
+// Flat shading: one colour per face, lit at its centroid. Faces seen from behind
+// (culling off) are lit from the side the eye sees.
+void light_faces(Frame& f) {
+  const uint32_t* idx = f.list->indices.data();
+  const bool modelColors = f.list->hasColors();
+  f.faceColor.resize(3 * size_t(f.list->triangleCount()));
+  for (uint32_t t : f.visible) {
+    uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
+    glm::vec3 p0 = at(f.position, a), p1 = at(f.position, b), p2 = at(f.position, c);
+    glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+    float len = glm::length(n);
+    glm::vec3 centroid = (p0 + p1 + p2) / 3.0f;
+    glm::vec3 albedo = modelColors ? (at(f.color, a) + at(f.color, b) + at(f.color, c)) / 3.0f : f.material.albedo;
+    glm::vec3 rgb = f.material.ambient * albedo;  // a zero-area face has no normal to light
+    if (len > 0) {
+      n /= len;
+      if (!front_facing(p0, n, f.options->camera.projection)) n = -n;
+      rgb = phong(centroid, n, albedo, f.material, f.lights);
+    }
+    std::memcpy(&f.faceColor[3 * t], &rgb, sizeof rgb);
+  }
+}
+
+// Gouraud and textured: lit once per vertex, interpolated by the raster stage.
+// Textured modulates the texture by white light, so its albedo is 1.
+void light_vertices(Frame& f) {
+  const bool modelColors = f.list->hasColors();
+  const glm::vec3 albedo = f.options->shading == Shading::Textured ? glm::vec3(1.0f) : f.material.albedo;
+  for (uint32_t v = 0, V = f.vertexCount(); v < V; ++v) {
+    glm::vec3 rgb = phong(at(f.position, v), at(f.normal, v), modelColors ? at(f.color, v) : albedo, f.material, f.lights);
+    std::memcpy(&f.color[3 * v], &rgb, sizeof rgb);
+  }
+}
+
+}  // namespace
+
+void stage_view(Frame& f) {
+  f.viewMatrix = look_at(f.options->camera);
+  const uint32_t V = f.vertexCount();
+  transform_points(f.position.data(), f.position.data(), 0, V, f.viewMatrix);
+  const glm::mat3 rotation(f.viewMatrix);
+  if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), 0, V, rotation);
+  if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), 0, V, rotation);
+  lights_to_view(f.lights, f.viewMatrix);
+
+  cull(f);
+  const Shading s = f.options->shading;
+  // Without a z-buffer the draw order decides what is in front. Wireframe and the
+  // overdraw view draw every fragment anyway.
+  if (!f.target.depth && s != Shading::Wireframe && !f.target.overdraw) painter_sort(f);
+
+  if (s == Shading::Flat) light_faces(f);
+  else if (s == Shading::Gouraud || s == Shading::Textured) light_vertices(f);
+  if (s != Shading::Flat) f.faceColor.clear();
+}
+
+}  // namespace easel

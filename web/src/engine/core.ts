@@ -1,0 +1,377 @@
+// EaselCore: the typed face of the WebAssembly module. The render worker drives
+// the pipeline through it, and so do the unit tests in Node: one wrapper, one set
+// of names. The C API checks every value it is given (house rule 4); this layer
+// turns names into numbers, strings into messages, and keeps no state of its own
+// beyond the module.
+
+export const STAGES = ['object', 'world', 'view', 'screen', 'raster'] as const;
+export type StageName = (typeof STAGES)[number];
+
+export const SHADINGS = ['wireframe', 'flat', 'gouraud', 'phong', 'textured', 'bump'] as const;
+export type Shading = (typeof SHADINGS)[number];
+
+/** Raster variants in C++, by their number in the C API. canvas2d lives in the page. */
+export const CORE_RASTERS = ['dda', 'halfspace'] as const;
+export const DEBUG_VIEWS = ['none', 'overdraw', 'depth', 'normals', 'triangles'] as const;
+export type DebugView = (typeof DEBUG_VIEWS)[number];
+
+export const STREAMS = ['position', 'normal', 'color', 'uv', 'tangent', 'depth'] as const;
+export const SHAPES = ['tetrahedron', 'cube', 'cylinder', 'cone', 'sphere', 'torus', 'teapot'] as const;
+export const TEXTURES = ['checker', 'bricks', 'noise'] as const;
+
+export interface CameraOptions {
+  eye: number[];
+  target: number[];
+  up?: number[];
+  fovY?: number;
+  near?: number;
+  far?: number;
+  projection?: 'perspective' | 'orthographic';
+  /** Orthographic only: the height seen. Without it, what fovY sees at the target. */
+  orthoHeight?: number;
+}
+
+export interface Options {
+  width?: number;
+  height?: number;
+  shading?: Shading;
+  raster?: string;
+  zbuffer?: boolean;
+  cull?: boolean;
+  camera?: CameraOptions;
+  debug?: DebugView;
+  texture?: { filter?: 'nearest' | 'bilinear'; wrap?: 'repeat' | 'clamp' };
+  /** The clear colour, r g b from 0 to 255. */
+  background?: number[];
+}
+
+export interface MeshInput {
+  positions: Float32Array;
+  indices: Uint32Array;
+  normals?: Float32Array;
+  colors?: Float32Array;
+  uvs?: Float32Array;
+}
+
+export interface Stats {
+  trianglesIn: number;
+  trianglesDrawn: number;
+  pixelsWritten: number;
+  allocationsLastFrame: number;
+  heapBytes: number;
+  streams: string[];
+}
+
+export interface Pixels {
+  width: number;
+  height: number;
+  rgba: Uint8ClampedArray;
+}
+
+/** The screen stage's output, viewed in place (valid until the next call that may grow memory). */
+export interface ScreenOutput {
+  count: number;
+  tris: Uint32Array;
+  ids: Uint32Array;
+  xy: Int32Array;
+  faceColors: Float32Array | null;
+  vertexColors: Float32Array | null;
+}
+
+// The Emscripten module: its exports are looked up by name.
+type Module = Record<string, any>;
+
+function oneOf<T extends readonly string[]>(what: string, value: string, names: T): number {
+  const i = names.indexOf(value);
+  if (i < 0) throw new Error(`${what}: '${value}' is not one of ${names.join(', ')}`);
+  return i;
+}
+
+function vec3(what: string, v: number[] | undefined, fallback: number[]): number[] {
+  const r = v ?? fallback;
+  if (!Array.isArray(r) || r.length !== 3 || !r.every((x) => typeof x === 'number'))
+    throw new Error(`camera: ${what} must be an array of three numbers`);
+  return r;
+}
+
+export class EaselCore {
+  readonly module: Module;
+  private rasterName = 'halfspace';
+  private debugName: DebugView = 'none';
+  private scratch = 0; // 64 bytes of heap for passing small arrays
+
+  constructor(module: Module) {
+    this.module = module;
+    this.scratch = module._malloc(64);
+  }
+
+  /** Loads the module from `base` (a URL ending in '/'): the shared-memory build or the plain one. */
+  static async create(base: string, shared: boolean): Promise<EaselCore> {
+    const url = new URL(shared ? 'easel-mt.mjs' : 'easel.mjs', base).href;
+    const { default: factory } = await import(/* @vite-ignore */ url);
+    return new EaselCore(await factory({ locateFile: (file: string) => new URL(file, base).href }));
+  }
+
+  /** The module's memory: an ArrayBuffer, or a SharedArrayBuffer in the shared build. */
+  get memory(): ArrayBufferLike {
+    return this.module.HEAPU8.buffer;
+  }
+
+  get width(): number {
+    return this.module._easel_width();
+  }
+
+  get height(): number {
+    return this.module._easel_height();
+  }
+
+  get raster(): string {
+    return this.rasterName;
+  }
+
+  // ---- Models ---------------------------------------------------------------
+
+  loadShape(name: string, tessellation = 0): { vertices: number; triangles: number } {
+    this.check(this.withString(name, (p) => this.module._easel_load_shape(p, tessellation)));
+    return this.meshCounts();
+  }
+
+  /** OBJ or PLY bytes, plain or gzip. Throws with the loader's message; the scene is unchanged then. */
+  loadModel(bytes: Uint8Array): { vertices: number; triangles: number } {
+    this.check(this.withBytes(bytes, (p, n) => this.module._easel_load_model(p, n)));
+    return this.meshCounts();
+  }
+
+  loadMesh(mesh: MeshInput): { vertices: number; triangles: number } {
+    if (!(mesh?.positions instanceof Float32Array)) throw new Error('loadMesh: positions must be a Float32Array');
+    if (!(mesh.indices instanceof Uint32Array)) throw new Error('loadMesh: indices must be a Uint32Array');
+    if (mesh.positions.length % 3) throw new Error(`loadMesh: positions has ${mesh.positions.length} numbers, not a multiple of 3`);
+    if (mesh.indices.length % 3) throw new Error(`loadMesh: indices has ${mesh.indices.length} entries, not a multiple of 3`);
+    const vertices = mesh.positions.length / 3;
+    const optional: [string, Float32Array | undefined, number][] = [
+      ['normals', mesh.normals, 3],
+      ['colors', mesh.colors, 3],
+      ['uvs', mesh.uvs, 2],
+    ];
+    for (const [name, a, width] of optional) {
+      if (a === undefined) continue;
+      if (!(a instanceof Float32Array)) throw new Error(`loadMesh: ${name} must be a Float32Array`);
+      if (a.length !== vertices * width)
+        throw new Error(`loadMesh: ${name} has ${a.length} numbers; ${vertices} vertices need ${vertices * width}`);
+    }
+    const arrays = [mesh.positions, mesh.indices, mesh.normals, mesh.colors, mesh.uvs];
+    const ptrs = arrays.map((a) => (a ? this.copyIn(a) : 0));
+    try {
+      const m = this.module;
+      this.check(m._easel_load_mesh(ptrs[0], vertices, ptrs[1], mesh.indices.length / 3, ptrs[2], ptrs[3], ptrs[4]));
+    } finally {
+      ptrs.forEach((p) => p && this.module._free(p));
+    }
+    return this.meshCounts();
+  }
+
+  /** World-space bounds of the scene: [min x, y, z, max x, y, z]. */
+  bounds(): number[] {
+    this.module._easel_scene_bounds(this.scratch);
+    return Array.from(new Float32Array(this.module.HEAPU8.buffer, this.scratch, 6));
+  }
+
+  /** Another object showing the scene's mesh; returns its number. */
+  addObject(): number {
+    const i = this.module._easel_add_object();
+    this.check(i < 0 ? -1 : 0);
+    return i;
+  }
+
+  setObjectTransform(object: number, t: { scale?: number[]; rotate?: number[]; translate?: number[] }): void {
+    const p = this.floats([...(t.scale ?? [1, 1, 1]), ...(t.rotate ?? [0, 0, 0]), ...(t.translate ?? [0, 0, 0])]);
+    this.check(this.module._easel_set_object_transform(object, p, p + 12, p + 24));
+  }
+
+  setWorldTransform(object: number, t: { rotate?: number[]; translate?: number[] }): void {
+    const p = this.floats([...(t.rotate ?? [0, 0, 0]), ...(t.translate ?? [0, 0, 0])]);
+    this.check(this.module._easel_set_world_transform(object, p, p + 12));
+  }
+
+  // ---- Textures -------------------------------------------------------------
+
+  setTexture(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number): void {
+    if (rgba.length !== width * height * 4)
+      throw new Error(`setTexture: ${rgba.length} bytes for ${width}x${height} texels (need ${width * height * 4})`);
+    this.check(this.withBytes(new Uint8Array(rgba.buffer, rgba.byteOffset, rgba.length), (p) =>
+      this.module._easel_set_texture_rgba(p, width, height),
+    ));
+  }
+
+  makeTexture(name: string, size = 256): void {
+    oneOf('texture', name, TEXTURES);
+    this.check(this.withString(name, (p) => this.module._easel_make_texture(p, size)));
+  }
+
+  // ---- Options --------------------------------------------------------------
+
+  /** Applies options; throws on the first bad value, naming it. */
+  set(o: Options): void {
+    const m = this.module;
+    if (o.width !== undefined || o.height !== undefined) this.check(m._easel_set_size(o.width ?? this.width, o.height ?? this.height));
+    if (o.shading !== undefined) this.check(m._easel_set_shading(oneOf('shading', o.shading, SHADINGS)));
+    if (o.raster !== undefined) {
+      if (o.raster !== 'canvas2d') this.check(m._easel_set_raster(oneOf('raster', o.raster, CORE_RASTERS)));
+      this.rasterName = o.raster;
+    }
+    if (o.zbuffer !== undefined) this.check(m._easel_set_zbuffer(o.zbuffer ? 1 : 0));
+    if (o.cull !== undefined) this.check(m._easel_set_cull(o.cull ? 1 : 0));
+    if (o.debug !== undefined) {
+      this.check(m._easel_set_debug(oneOf('debug', o.debug, DEBUG_VIEWS)));
+      this.debugName = o.debug;
+    }
+    if (o.camera !== undefined) this.setCamera(o.camera);
+    if (o.background !== undefined) {
+      const [r, g, b] = o.background;
+      if (![r, g, b].every((c) => Number.isInteger(c) && c >= 0 && c <= 255))
+        throw new Error('background: three whole numbers from 0 to 255');
+      this.check(m._easel_set_background((0xff000000 | (b << 16) | (g << 8) | r) >>> 0));
+    }
+    if (o.texture !== undefined) {
+      const filter = oneOf('texture filter', o.texture.filter ?? 'bilinear', ['nearest', 'bilinear'] as const);
+      const wrap = oneOf('texture wrap', o.texture.wrap ?? 'repeat', ['repeat', 'clamp'] as const);
+      this.check(m._easel_set_sampler(filter, wrap));
+    }
+  }
+
+  get debug(): DebugView {
+    return this.debugName;
+  }
+
+  private setCamera(c: CameraOptions): void {
+    const eye = vec3('eye', c.eye, []);
+    const target = vec3('target', c.target, []);
+    const up = vec3('up', c.up, [0, 1, 0]);
+    const projection = oneOf('camera projection', c.projection ?? 'perspective', ['perspective', 'orthographic'] as const);
+    const p = this.floats([...eye, ...target, ...up]);
+    this.check(this.module._easel_set_camera(p, p + 12, p + 24, c.fovY ?? 45, c.orthoHeight ?? 0, c.near ?? 0, c.far ?? 0, projection));
+  }
+
+  /** Names of the variants of a stage. */
+  static variants(stage: string): string[] {
+    oneOf('stage', stage, STAGES);
+    return stage === 'raster' ? [...CORE_RASTERS, 'canvas2d'] : ['reference'];
+  }
+
+  // ---- Frames ---------------------------------------------------------------
+
+  beginFrame(target: 0 | 1): void {
+    this.check(this.module._easel_frame_begin(target));
+  }
+
+  runStage(stage: StageName): void {
+    this.check(this.module._easel_run_stage(oneOf('stage', stage, STAGES)));
+  }
+
+  endFrame(): void {
+    this.check(this.module._easel_frame_end());
+  }
+
+  /** A whole frame in C++ (the canvas2d raster needs the page: see canvas2d-raster.ts). */
+  render(target: 0 | 1 = 0): void {
+    this.check(this.module._easel_render(target));
+  }
+
+  /** The colour buffer, viewed in place: re-take it after any call that may grow memory. */
+  colorView(target: 0 | 1 = 0): Uint8ClampedArray {
+    const n = this.width * this.height * 4;
+    return new Uint8ClampedArray(this.module.HEAPU8.buffer, this.module._easel_color_buffer(target), n);
+  }
+
+  /** A copy of the colour buffer. */
+  pixels(target: 0 | 1 = 0): Pixels {
+    return { width: this.width, height: this.height, rgba: this.colorView(target).slice() };
+  }
+
+  /** Fragments per pixel of the last frame drawn with debug 'overdraw'. */
+  overdraw(): { width: number; height: number; counts: Uint16Array } {
+    const ptr = this.module._easel_overdraw_buffer();
+    if (!ptr) throw new Error("overdraw: the last frame was not drawn with debug: 'overdraw'");
+    const counts = new Uint16Array(this.module.HEAPU8.buffer, ptr, this.width * this.height).slice();
+    return { width: this.width, height: this.height, counts };
+  }
+
+  /** Window depth per pixel of the last frame, or null without a z-buffer. */
+  depth(): Float32Array | null {
+    const ptr = this.module._easel_depth_buffer();
+    return ptr ? new Float32Array(this.module.HEAPU8.buffer, ptr, this.width * this.height).slice() : null;
+  }
+
+  stats(): Stats {
+    const m = this.module;
+    const bits = m._easel_stat_streams();
+    return {
+      trianglesIn: m._easel_stat_triangles_in(),
+      trianglesDrawn: m._easel_stat_triangles_drawn(),
+      pixelsWritten: m._easel_stat_pixels_written(),
+      allocationsLastFrame: m._easel_stat_allocations(),
+      heapBytes: m._easel_heap_bytes(),
+      streams: STREAMS.filter((_, i) => bits & (1 << i)),
+    };
+  }
+
+  /** A copy of a vertex stream of the frame in progress ('position', 'normal', 'color', 'uv', 'tangent'). */
+  stream(name: string): Float32Array {
+    const bit = oneOf('stream', name, STREAMS);
+    if (bit > 4) throw new Error(`stream: '${name}' is not a vertex stream`);
+    const m = this.module;
+    const ptr = m._easel_stream(bit);
+    return ptr ? new Float32Array(m.HEAPU8.buffer, ptr, m._easel_stream_length(bit)).slice() : new Float32Array(0);
+  }
+
+  screenOutput(): ScreenOutput {
+    const m = this.module;
+    const buf = m.HEAPU8.buffer;
+    const count = m._easel_draw_count();
+    const vertices = m._easel_screen_vertex_count();
+    const f32 = (ptr: number, len: number) => (ptr ? new Float32Array(buf, ptr, len) : null);
+    return {
+      count,
+      tris: new Uint32Array(buf, m._easel_draw_tris(), count * 3),
+      ids: new Uint32Array(buf, m._easel_draw_ids(), count),
+      xy: new Int32Array(buf, m._easel_screen_xy(), vertices * 2),
+      faceColors: f32(m._easel_face_colors(), m._easel_stat_triangles_in() * 3),
+      vertexColors: f32(m._easel_vertex_colors(), vertices * 3),
+    };
+  }
+
+  // ---- Memory ---------------------------------------------------------------
+
+  private meshCounts(): { vertices: number; triangles: number } {
+    return { vertices: this.module._easel_mesh_vertex_count(), triangles: this.module._easel_mesh_triangle_count() };
+  }
+
+  private check(rc: number): void {
+    if (rc !== 0) throw new Error(this.module.UTF8ToString(this.module._easel_last_error()));
+  }
+
+  private floats(values: number[]): number {
+    new Float32Array(this.module.HEAPU8.buffer, this.scratch, values.length).set(values);
+    return this.scratch;
+  }
+
+  private copyIn(a: ArrayBufferView): number {
+    const bytes = new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
+    const p = this.module._malloc(Math.max(bytes.length, 1));
+    this.module.HEAPU8.set(bytes, p);
+    return p;
+  }
+
+  private withBytes<T>(bytes: Uint8Array, fn: (ptr: number, size: number) => T): T {
+    const p = this.copyIn(bytes);
+    try {
+      return fn(p, bytes.length);
+    } finally {
+      this.module._free(p);
+    }
+  }
+
+  private withString<T>(s: string, fn: (ptr: number) => T): T {
+    return this.withBytes(new TextEncoder().encode(s + '\0'), fn);
+  }
+}
