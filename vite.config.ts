@@ -1,0 +1,36 @@
+// The demo page lives in web/. The WebAssembly modules are static files in
+// web/public/wasm/ and are loaded at run time by URL, never bundled: the pthread
+// build's worker script finds its .mjs beside it by name, so the files must stay
+// together and unrenamed.
+import { defineConfig } from 'vite';
+
+// Cross-origin isolation gives the page SharedArrayBuffer, so the main thread can
+// read finished frames in the worker's memory in place (DESIGN.md, Threads).
+const isolation = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+};
+
+export default defineConfig({
+  root: 'web',
+  publicDir: 'public',
+  base: './', // relative URLs: dist/ works from any static path
+  build: {
+    outDir: '../dist',
+    emptyOutDir: true,
+    target: 'es2022',
+  },
+  worker: {
+    format: 'es',
+  },
+  server: {
+    port: 5173,
+    strictPort: true,
+    headers: isolation,
+  },
+  preview: {
+    port: 4173,
+    strictPort: true,
+    headers: isolation,
+  },
+});

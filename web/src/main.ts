@@ -1,0 +1,40 @@
+// The demo page: start the render thread, then build the page around it.
+import './ui/style.css';
+import { installAutomation } from './engine/automation';
+import { Presenter } from './engine/present';
+import { Renderer } from './engine/renderer';
+import { Demo } from './ui/demo';
+
+async function start() {
+  const root = document.getElementById('app')!;
+  // Shared memory needs a cross-origin isolated page (COOP/COEP headers); a static
+  // host without them gets the plain build, and frames travel by transfer.
+  const shared = self.crossOriginIsolated === true && typeof SharedArrayBuffer !== 'undefined';
+  const renderer = new Renderer();
+  const canvas = document.createElement('canvas');
+  canvas.id = 'view';
+  const presenter = new Presenter(canvas, renderer);
+  const info = await renderer.init(new URL('wasm/', document.baseURI).href, document.baseURI, shared);
+  presenter.path = info.path;
+  const demo = new Demo(root, canvas, renderer, presenter, info);
+  const names = info.models.map((m) => m.name);
+  // The paper's bunny when this deployment has it. A failure shows in the error box.
+  await demo
+    .load(names.includes('bunny') ? 'bunny' : 'teapot')
+    .catch(() => demo.load('teapot'))
+    .catch(() => {});
+  return { demo, info };
+}
+
+const started = start();
+started.catch((error) => {
+  const message = error instanceof Error ? error.message : String(error);
+  document.getElementById('app')!.innerHTML = '';
+  const box = document.createElement('div');
+  box.className = 'fatal';
+  box.setAttribute('role', 'alert');
+  box.textContent = `Easel could not start: ${message}`;
+  document.getElementById('app')!.append(box);
+  console.error(error);
+});
+installAutomation(started);

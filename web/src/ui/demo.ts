@@ -1,0 +1,191 @@
+// The demo page: canvas, profiler overlay and side panel around one render thread.
+// Every change, whether from the panel, the mouse or window.easel, goes through
+// here, so what the panel shows is what the pipeline draws.
+import type { Presenter } from '../engine/present';
+import type { InitInfo, LoadResult, MeshInput, Renderer, SetOptions } from '../engine/renderer';
+import { SHAPE_NAMES } from '../engine/models';
+import { formatCount, h } from './dom';
+import { ErrorBox } from './error-box';
+import { acceptFileDrops } from './file-drop';
+import { OrbitControls } from './orbit-controls';
+import { StatsOverlay } from './overlay';
+import { Panel, type PanelModel, type PanelState } from './panel';
+
+const MIN_SIZE = 64;
+const MAX_SIZE = 4096;
+
+export class Demo {
+  readonly renderer: Renderer;
+  readonly presenter: Presenter;
+  readonly orbit: OrbitControls;
+  readonly panel: Panel;
+  readonly overlay: StatsOverlay;
+  readonly errors: ErrorBox;
+  readonly state: PanelState;
+  private readonly viewport: HTMLElement;
+  private resizeTimer = 0;
+
+  constructor(root: HTMLElement, canvas: HTMLCanvasElement, renderer: Renderer, presenter: Presenter, info: InitInfo) {
+    this.renderer = renderer;
+    this.presenter = presenter;
+    const rasters = info.variants.raster ?? [];
+    this.state = {
+      model: '',
+      shading: 'gouraud',
+      raster: rasters.includes('halfspace') ? 'halfspace' : (rasters[0] ?? 'halfspace'),
+      zbuffer: true,
+      cull: true,
+      debug: 'none',
+      size: `${info.width}x${info.height}`,
+      continuous: true,
+    };
+
+    const models: PanelModel[] = [
+      ...SHAPE_NAMES.map((name) => ({ name, triangles: info.shapes[name] ?? 0, group: 'Shapes' as const })),
+      ...info.models.map((m) => ({ name: m.name, triangles: m.triangles, group: 'Models' as const })),
+    ];
+    this.panel = new Panel(models, rasters, info.path, {
+      model: (name) => void this.load(name).catch(() => {}),
+      file: (file) => void this.loadFile(file).catch(() => {}),
+      change: (change) => this.change(change),
+    });
+    this.overlay = new StatsOverlay();
+    this.errors = new ErrorBox();
+    presenter.onPresent((frame, ms, time) => this.overlay.add(frame, ms, time));
+    renderer.onError = (message) => this.errors.show('Rendering failed', message);
+
+    canvas.tabIndex = 0;
+    canvas.setAttribute('aria-label', 'Rendered picture; drag to rotate the camera');
+    const frame = h('div', { class: 'frame' }, canvas, this.overlay.element, h('div', { class: 'drop-hint' }, 'Drop an OBJ or PLY file'));
+    const keys = h(
+      'p',
+      { class: 'camera-keys' },
+      ...[
+        ['Drag', 'rotate'],
+        ['Right-drag', 'pan'],
+        ['Wheel', 'zoom'],
+        ['← → ↑ ↓', 'rotate'],
+        ['+ −', 'zoom'],
+        ['R', 'reset view'],
+      ].map(([key, what]) => h('span', {}, h('kbd', {}, key), ` ${what}`)),
+    );
+    this.viewport = h('main', { class: 'viewport' }, h('div', { class: 'stage' }, frame, keys), this.errors.element);
+    root.append(h('div', { class: 'app' }, this.viewport, this.panel.element));
+    acceptFileDrops(frame, (file) => void this.loadFile(file).catch(() => {}));
+
+    this.orbit = new OrbitControls(canvas);
+    this.orbit.onChange = (camera) => void this.send({ camera });
+    new ResizeObserver(() => this.fitLater()).observe(this.viewport);
+
+    this.panel.update(this.state);
+    void this.send({
+      shading: this.state.shading,
+      raster: this.state.raster,
+      zbuffer: this.state.zbuffer,
+      cull: this.state.cull,
+      debug: this.state.debug,
+    });
+  }
+
+  /** Loads a model by name; on failure the previous model stays. */
+  async load(name: string): Promise<LoadResult> {
+    return this.loaded(name, this.renderer.load(name));
+  }
+
+  async loadMesh(mesh: MeshInput): Promise<LoadResult> {
+    return this.loaded('mesh', this.renderer.loadMesh(mesh));
+  }
+
+  async loadFile(file: File): Promise<LoadResult> {
+    const bytes = new Uint8Array(await file.arrayBuffer());
+    return this.loaded(file.name, this.renderer.loadBytes(bytes, file.name));
+  }
+
+  /** Options from window.easel (validated there) or from the panel. */
+  set(options: SetOptions): Promise<void> {
+    const panel: Partial<PanelState> = {};
+    if (options.shading !== undefined) panel.shading = this.state.shading = options.shading;
+    if (options.raster !== undefined) panel.raster = this.state.raster = options.raster;
+    if (options.zbuffer !== undefined) panel.zbuffer = this.state.zbuffer = options.zbuffer;
+    if (options.cull !== undefined) panel.cull = this.state.cull = options.cull;
+    if (options.debug !== undefined) panel.debug = this.state.debug = options.debug;
+    if (options.width !== undefined || options.height !== undefined) {
+      // An explicit size ends "fit window".
+      const [w, hgt] = this.size();
+      panel.size = this.state.size = `${options.width ?? w}x${options.height ?? hgt}`;
+    }
+    if (options.camera) this.orbit.setCamera(options.camera);
+    this.panel.update(panel);
+    return this.send(options);
+  }
+
+  setContinuous(continuous: boolean): void {
+    this.state.continuous = continuous;
+    this.panel.update({ continuous });
+    this.renderer.run(continuous);
+  }
+
+  private change(change: Partial<PanelState>): void {
+    if (change.continuous !== undefined) this.setContinuous(change.continuous);
+    if (change.size !== undefined) {
+      this.state.size = change.size;
+      if (change.size === 'fit') this.fitNow();
+      else {
+        const [width, height] = change.size.split('x').map(Number);
+        void this.set({ width, height });
+      }
+    }
+    const { shading, raster, zbuffer, cull, debug } = change;
+    const options: SetOptions = { shading, raster, zbuffer, cull, debug };
+    for (const key of Object.keys(options) as Array<keyof SetOptions>) if (options[key] === undefined) delete options[key];
+    if (Object.keys(options).length) void this.set(options);
+  }
+
+  private async loaded(label: string, loading: Promise<LoadResult>): Promise<LoadResult> {
+    try {
+      const result = await loading;
+      this.state.model = label;
+      this.panel.update({ model: label });
+      this.panel.setModelInfo(`${formatCount(result.triangles)} triangles · ${formatCount(result.vertices)} vertices`);
+      this.errors.hide();
+      this.orbit.fit(result.bounds);
+      this.orbit.flush();
+      return result;
+    } catch (error) {
+      const message = error instanceof Error ? error.message : String(error);
+      this.errors.show(`Could not load ${label}`, message);
+      this.panel.update({ model: this.state.model }); // the picker goes back to what is shown
+      throw error;
+    }
+  }
+
+  private send(options: SetOptions): Promise<void> {
+    const sent = this.renderer.set(options);
+    sent.catch((error) => this.errors.show('Option not applied', error instanceof Error ? error.message : String(error)));
+    return sent;
+  }
+
+  private size(): [number, number] {
+    return [this.presenter.canvas.width, this.presenter.canvas.height];
+  }
+
+  // "Fit window": the canvas takes the viewport's size, once resizing settles.
+  private fitLater(): void {
+    if (this.state.size !== 'fit') return;
+    clearTimeout(this.resizeTimer);
+    this.resizeTimer = window.setTimeout(() => this.fitNow(), 120);
+  }
+
+  private fitNow(): void {
+    const style = getComputedStyle(this.viewport);
+    const padX = parseFloat(style.paddingLeft) + parseFloat(style.paddingRight);
+    const padY = parseFloat(style.paddingTop) + parseFloat(style.paddingBottom);
+    const clamp = (v: number) => Math.max(MIN_SIZE, Math.min(MAX_SIZE, Math.floor(v)));
+    const caption = this.viewport.querySelector<HTMLElement>('.camera-keys');
+    const below = caption ? caption.offsetHeight + 12 : 0;
+    const width = clamp(this.viewport.clientWidth - padX);
+    const height = clamp(this.viewport.clientHeight - padY - below);
+    if (width === this.presenter.canvas.width && height === this.presenter.canvas.height) return;
+    void this.send({ width, height });
+  }
+}
