@@ -369,3 +369,31 @@ EXPORT int easel_make_texture(const char* name, int size) {
 EXPORT const uint32_t* easel_texture_texels() { return data_or_null(g_scene.texture.texels); }
 EXPORT int easel_texture_width() { return g_scene.texture.width; }
 EXPORT int easel_texture_height() { return g_scene.texture.height; }
+
+// ---- Loaders --------------------------------------------------------------
+// gzip on its own, for tools and tests of the decoder that load_model uses.
+
+#include "core/inflate.h"
+
+namespace {
+std::vector<uint8_t> g_gunzipped;
+}
+
+// Inflates a gzip file into a buffer the module keeps (until the next call) and
+// returns its length, or -1. max_bytes caps the output; 0 means the loaders' cap.
+EXPORT int32_t easel_gunzip(const uint8_t* bytes, uint32_t size, uint32_t max_bytes) {
+  g_gunzipped = std::vector<uint8_t>();
+  if (!bytes && size) return fail("gunzip: no data");
+  if (max_bytes > kMaxInflatedBytes)
+    return fail("gunzip: max_bytes " + std::to_string(max_bytes) + " is above the limit of " +
+                std::to_string(kMaxInflatedBytes));
+  if (!is_gzip(bytes, size)) return fail("gunzip: not gzip data (it does not start with 1f 8b)");
+  std::string error;
+  if (!gunzip(bytes, size, max_bytes ? max_bytes : kMaxInflatedBytes, g_gunzipped, error)) {
+    g_gunzipped = std::vector<uint8_t>();
+    return fail(error);
+  }
+  return int32_t(g_gunzipped.size());
+}
+
+EXPORT const uint8_t* easel_gunzip_result() { return data_or_null(g_gunzipped); }
