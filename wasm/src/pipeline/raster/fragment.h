@@ -1,0 +1,234 @@
+// Per-pixel shading, shared by every triangle rasterizer: the one place that turns
+// a pixel's screen-space barycentrics into a colour, for each shading mode and
+// debug view.
+//
+// A shader is a small struct with
+//   triangle(v, id)  per-triangle setup: load the three vertices' attributes
+//   shade(b, z)      per pixel: b = screen-space barycentrics of v[0], v[1], v[2]
+//                    (they sum to 1), z = the interpolated window depth
+// The rasterizers are templates over the shader (with_shader picks it once per
+// frame), so there is no virtual call and no switch per pixel.
+#pragma once
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "pipeline/frame.h"
+#include "pipeline/lighting.h"
+#include "pipeline/raster/interpolate.h"
+#include "pipeline/raster/texture_sample.h"
+
+namespace easel {
+namespace raster {
+
+// The overdraw view: count fragments, shade nothing (see write_fragment).
+struct OverdrawCount {
+  static constexpr bool kCountOnly = true;
+  explicit OverdrawCount(const Frame&) {}
+  void triangle(const uint32_t*, uint32_t) {}
+  uint32_t shade(glm::vec3, float) const { return 0; }
+};
+
+struct ShaderBase {
+  static constexpr bool kCountOnly = false;
+};
+
+// Flat: one lit colour per triangle, from the view stage.
+struct FlatShader : ShaderBase {
+  const float* face;
+  uint32_t c = 0;
+  explicit FlatShader(const Frame& f) : face(f.faceColor.data()) {}
+  void triangle(const uint32_t*, uint32_t id) { c = pack_rgb(load3(face, id)); }
+  uint32_t shade(glm::vec3, float) const { return c; }
+};
+
+// Gouraud: the view stage lit each vertex; blend the three colours.
+struct GouraudShader : ShaderBase {
+  const Frame& f;
+  Perspective persp;
+  Corner3 color;
+  explicit GouraudShader(const Frame& fr) : f(fr) {}
+  void triangle(const uint32_t* v, uint32_t) {
+    persp.load(f, v);
+    if (f.color.empty()) color.fill(glm::vec3(1.0f));
+    else color.load(f.color.data(), v);
+  }
+  uint32_t shade(glm::vec3 b, float) const { return pack_rgb(color.at(persp.weights(b))); }
+};
+
+// Phong: light every pixel with the interpolated, renormalised normal. Albedo is
+// the material's, or the model's vertex colours when it has them.
+struct PhongShader : ShaderBase {
+  const Frame& f;
+  Perspective persp;
+  Corner3 pos, nrm, albedo;
+  explicit PhongShader(const Frame& fr) : f(fr) {}
+  void triangle(const uint32_t* v, uint32_t) {
+    persp.load(f, v);
+    pos.load(f.position.data(), v);
+    load_normals(f, v, nrm);
+    if (f.color.empty()) albedo.fill(f.material.albedo);
+    else albedo.load(f.color.data(), v);
+  }
+  uint32_t shade(glm::vec3 b, float) const {
+    glm::vec3 l = persp.weights(b);
+    return pack_rgb(phong(pos.at(l), glm::normalize(nrm.at(l)), albedo.at(l), f.material, f.lights));
+  }
+};
+
+// Textured: the texel at the interpolated uv, times the Gouraud-lit intensity
+// (white light, lit per vertex by the view stage).
+struct TexturedShader : ShaderBase {
+  const Frame& f;
+  Perspective persp;
+  Corner3 light;
+  Corner2 uv;
+  explicit TexturedShader(const Frame& fr) : f(fr) {}
+  void triangle(const uint32_t* v, uint32_t) {
+    persp.load(f, v);
+    if (f.color.empty()) light.fill(glm::vec3(1.0f));
+    else light.load(f.color.data(), v);
+    if (f.texture) uv.load(f.uv.data(), v, f.texture->wrap == Wrap::Repeat);
+  }
+  uint32_t shade(glm::vec3 b, float) const {
+    glm::vec3 l = persp.weights(b);
+    glm::vec3 texel = f.texture ? sample(*f.texture, uv.at(l)) : glm::vec3(1.0f);
+    return pack_rgb(texel * light.at(l));
+  }
+};
+
+// How far one height-map unit per texel tilts the normal: a step of 0.25 between
+// neighbouring texels turns it by about 27 degrees.
+constexpr float kBumpScale = 2.0f;
+
+// Bump: per-pixel Phong with the normal tilted by the height map's slope. Lift the
+// surface by h(u, v) along n; to first order its normal becomes
+//   n' = n - dh/du * t - dh/dv * b      (scaled by kBumpScale)
+// with t the direction of +u (the tangent stream) and b the direction of +v. b is
+// cross(n, t) or its opposite: a uv layout can be mirrored (v down the image, or
+// a texture flipped onto the mesh), so each triangle works out which way +v runs.
+struct BumpShader : ShaderBase {
+  const Frame& f;
+  Perspective persp;
+  Corner3 pos, nrm, tan;
+  Corner2 uv;
+  bool bumpy = false;
+  float handedness = 1;  // b = handedness * cross(n, t)
+  explicit BumpShader(const Frame& fr) : f(fr) {}
+  void triangle(const uint32_t* v, uint32_t) {
+    persp.load(f, v);
+    pos.load(f.position.data(), v);
+    load_normals(f, v, nrm);
+    if (f.texture) uv.load(f.uv.data(), v, f.texture->wrap == Wrap::Repeat);
+    bumpy = f.texture && f.heightMap && !f.tangent.empty();
+    if (!bumpy) return;
+    tan.load(f.tangent.data(), v);
+    // On the triangle P is affine in (u, v): with edges e1, e2 and their uv steps
+    // d1, d2, dP/dv = (e2 * d1.u - e1 * d2.u) / det(d1, d2). Only its side matters.
+    glm::vec3 e1 = pos.a[1] - pos.a[0], e2 = pos.a[2] - pos.a[0];
+    glm::vec2 d1 = uv.a[1] - uv.a[0], d2 = uv.a[2] - uv.a[0];
+    glm::vec3 dPdv = (e2 * d1.x - e1 * d2.x) * (d1.x * d2.y - d2.x * d1.y);
+    handedness = glm::dot(glm::cross(nrm.a[0], tan.a[0]), dPdv) < 0 ? -1.0f : 1.0f;
+  }
+  uint32_t shade(glm::vec3 b, float) const {
+    glm::vec3 l = persp.weights(b);
+    glm::vec3 n = glm::normalize(nrm.at(l));
+    glm::vec2 st = f.texture ? uv.at(l) : glm::vec2(0.0f);
+    if (bumpy) {
+      glm::vec3 t = tan.at(l);
+      t = t - n * glm::dot(n, t);  // Gram-Schmidt: interpolation bent t off the surface
+      float t2 = glm::dot(t, t);
+      if (t2 > 0) {
+        t *= 1.0f / glm::sqrt(t2);
+        glm::vec2 g = height_gradient(f.heightMap, *f.texture, st);
+        n = glm::normalize(n - kBumpScale * (g.x * t + g.y * handedness * glm::cross(n, t)));
+      }
+    }
+    glm::vec3 albedo = f.texture ? sample(*f.texture, st) : f.material.albedo;
+    return pack_rgb(phong(pos.at(l), n, albedo, f.material, f.lights));
+  }
+};
+
+// Debug view: the z-buffer's value as a grey level, near bright (z = 0 white).
+// Window depth is what the z-buffer compares; under perspective it is 1/w-like,
+// so it crowds towards 1 (dark) unless near and far hug the scene.
+struct DepthView : ShaderBase {
+  explicit DepthView(const Frame&) {}
+  void triangle(const uint32_t*, uint32_t) {}
+  uint32_t shade(glm::vec3, float z) const { return pack_rgb(glm::vec3(1.0f - z)); }
+};
+
+// Debug view: the view-space unit normal as a colour, n * 0.5 + 0.5.
+struct NormalsView : ShaderBase {
+  const Frame& f;
+  Perspective persp;
+  Corner3 nrm;
+  explicit NormalsView(const Frame& fr) : f(fr) {}
+  void triangle(const uint32_t* v, uint32_t) {
+    persp.load(f, v);
+    load_normals(f, v, nrm);
+  }
+  uint32_t shade(glm::vec3 b, float) const {
+    return pack_rgb(glm::normalize(nrm.at(persp.weights(b))) * 0.5f + 0.5f);
+  }
+};
+
+// Debug view: each triangle in its own colour, hashed from its number in the
+// list (an integer mix, so neighbours 0, 1, 2... land far apart).
+inline uint32_t hash_color(uint32_t id) {
+  uint32_t h = id * 0x9e3779b1u;
+  h ^= h >> 15;
+  h *= 0x85ebca77u;
+  h ^= h >> 13;
+  return 0xff000000u | 0x303030u | (h & 0xcfcfcfu);  // keep every channel above 0x30
+}
+
+struct TrianglesView : ShaderBase {
+  uint32_t c = 0;
+  explicit TrianglesView(const Frame&) {}
+  void triangle(const uint32_t*, uint32_t id) { c = hash_color(id); }
+  uint32_t shade(glm::vec3, float) const { return c; }
+};
+
+// One fragment at pixel p. Overdraw view: count it, no depth test (saturating, so
+// a pathological pile-up cannot wrap to 0). Otherwise the depth test, strictly
+// less: on equal depth the first triangle drawn keeps the pixel, in every run.
+// Returns whether the fragment was written.
+template <class S>
+inline bool write_fragment(const Framebuffer& t, const S& s, int p, float z, glm::vec3 b) {
+  if constexpr (S::kCountOnly) {
+    t.overdraw[p] += t.overdraw[p] != 0xffff;
+    return true;
+  } else {
+    if (t.depth) {
+      if (!(z < t.depth[p])) return false;
+      t.depth[p] = z;
+    }
+    t.color[p] = s.shade(b, z);
+    return true;
+  }
+}
+
+// Picks the shader for this frame and calls fn(shader) once; fn runs the whole
+// rasterizer loop, instantiated for that shader. Wireframe draws no triangles.
+template <class Fn>
+void with_shader(const Frame& f, Fn&& fn) {
+  if (f.target.overdraw) { OverdrawCount s(f); return fn(s); }
+  switch (f.options->debug) {
+    case Debug::Depth: { DepthView s(f); return fn(s); }
+    case Debug::Normals: { NormalsView s(f); return fn(s); }
+    case Debug::Triangles: { TrianglesView s(f); return fn(s); }
+    default: break;
+  }
+  switch (f.options->shading) {
+    case Shading::Wireframe: return;
+    case Shading::Flat: { FlatShader s(f); return fn(s); }
+    case Shading::Gouraud: { GouraudShader s(f); return fn(s); }
+    case Shading::Phong: { PhongShader s(f); return fn(s); }
+    case Shading::Textured: { TexturedShader s(f); return fn(s); }
+    case Shading::Bump: { BumpShader s(f); return fn(s); }
+  }
+}
+
+}  // namespace raster
+}  // namespace easel

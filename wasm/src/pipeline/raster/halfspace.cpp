@@ -1,0 +1,162 @@
+// The half-space rasterizer: a pixel is covered when its centre lies on the inner
+// side of all three edges, decided exactly in integers, with the top-left rule for
+// centres that fall on an edge. The reference's coverage, bit for bit.
+//
+// Why integers: vertices arrive snapped to 1/256 pixel (24.8 fixed point) and pixel
+// centres sit at 128/256 past each integer, so every edge function value below is
+// an exact integer. There is no rounding at all in deciding coverage; two triangles
+// that share an edge evaluate the same function with opposite sign, so each pixel
+// along it goes to exactly one of them.
+#include <algorithm>
+#include <cstdint>
+
+#include "pipeline/raster/fragment.h"
+#include "pipeline/raster/raster.h"
+
+namespace easel {
+
+namespace {
+
+using raster::write_fragment;
+
+// The edge function of the directed edge a -> b at point p (all in subpixels):
+//   E(p) = (b - a) x (p - a) = (bx - ax)(py - ay) - (by - ay)(px - ax).
+// It is twice the signed area of (a, b, p): zero on the edge's line, and of one sign
+// on each side. With y pointing down, E > 0 on the right of the edge as it is drawn
+// on screen (for a -> b going right, "right" is below: E = dx * (py - ay) > 0).
+//
+// Why int64: inside the guard band a coordinate difference needs up to 23 bits
+// (|x| < 2^14 pixels = 2^22 subpixels, and a difference doubles that), so a product
+// needs 46 bits and the sum 47. int32 would overflow for triangles only ~180 pixels
+// across. Edges are set up in int64 always; the pixel loop (fill, below) runs in
+// int32 when the triangle is small enough for that to be exact, which most are.
+struct Edge {
+  int64_t w;             // E at the current pixel centre, plus the fill-rule bias
+  int64_t stepX, stepY;  // change of E one pixel right, one pixel down
+  int64_t bias;          // 0 or -1, taken off again for the barycentric
+};
+
+// Top-left rule. After orientation (below) the interior is where E > 0 for all three
+// edges. A pixel centre exactly on an edge (E == 0) is inside only if the edge is a
+// top edge or a left edge:
+//   top:  exactly horizontal with the third vertex below it. Interior below means
+//         E = dx * (py - ay) > 0 for py > ay, so dx > 0: ay == by and bx > ax.
+//   left: the interior is to its right as the edge runs, and on the left side of a
+//         triangle that happens when the edge runs upwards: by < ay.
+// Bias: covered iff E + bias >= 0, with bias 0 on a top-left edge (accept E == 0)
+// and -1 otherwise (E is an integer, so E - 1 >= 0 is E > 0). Then one sign test
+// of (w0 | w1 | w2) decides a pixel.
+inline int64_t fill_bias(int32_t ax, int32_t ay, int32_t bx, int32_t by) {
+  bool top = ay == by && bx > ax;
+  bool left = by < ay;
+  return (top || left) ? 0 : -1;
+}
+
+inline Edge make_edge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int64_t px, int64_t py) {
+  int64_t dx = int64_t(bx) - ax, dy = int64_t(by) - ay;
+  int64_t bias = fill_bias(ax, ay, bx, by);
+  return {dx * (py - ay) - dy * (px - ax) + bias, -dy * kSubpixel, dx * kSubpixel, bias};
+}
+
+// Pixel i's centre is at i*256 + 128 subpixels. The first centre at or right of a
+// (subpixel) coordinate c is ceil((c - 128) / 256) = (c + 127) >> 8, the last one at
+// or left of it is floor((c - 128) / 256) = (c - 128) >> 8 (arithmetic shifts floor).
+inline int first_centre(int32_t c) { return (c + (kSubpixel / 2 - 1)) >> kSubpixelBits; }
+inline int last_centre(int32_t c) { return (c - kSubpixel / 2) >> kSubpixelBits; }
+
+// The pixels to visit, and what every pixel of the triangle shares.
+struct Box {
+  int minX, maxX, minY, maxY;
+  float invArea;  // 1 / |twice the area|
+  glm::vec3 z;    // window depth at the three vertices
+};
+
+// The pixel loop: every centre of the box, tested against the three edges.
+template <class Int, class S>
+uint64_t fill(const Framebuffer& t, const S& shader, const Edge* e, const Box& box) {
+  const Int sx0 = Int(e[0].stepX), sx1 = Int(e[1].stepX), sx2 = Int(e[2].stepX);
+  const Int sy0 = Int(e[0].stepY), sy1 = Int(e[1].stepY), sy2 = Int(e[2].stepY);
+  const Int bias0 = Int(e[0].bias), bias1 = Int(e[1].bias), bias2 = Int(e[2].bias);
+  uint64_t written = 0;
+  Int r0 = Int(e[0].w), r1 = Int(e[1].w), r2 = Int(e[2].w);  // E at the row's first centre
+  for (int y = box.minY; y <= box.maxY; ++y, r0 += sy0, r1 += sy1, r2 += sy2) {
+    // Incremental stepping: E is affine, so moving one pixel adds a constant. Exact
+    // in integers, so the thousandth step is as right as the first.
+    Int w0 = r0, w1 = r1, w2 = r2;
+    const int row = y * t.width;
+    bool inside = false;
+    for (int x = box.minX; x <= box.maxX; ++x, w0 += sx0, w1 += sx1, w2 += sx2) {
+      if ((w0 | w1 | w2) >= 0) {  // no sign bit set: inside all three edges
+        inside = true;
+        // Barycentrics in float: E (exact, at most 2^47) rounds to 24 significant
+        // bits, a relative error of 6e-8, far below what a colour or a depth shows.
+        glm::vec3 b = glm::vec3(float(w0 - bias0), float(w1 - bias1), float(w2 - bias2)) * box.invArea;
+        float z = glm::dot(b, box.z);  // depth is affine in screen space
+        written += write_fragment(t, shader, row + x, z, b);
+      } else if (inside) {
+        break;  // a triangle is convex: once a row's span has ended, it has ended
+      }
+    }
+  }
+  return written;
+}
+
+template <class S>
+uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id) {
+  const Framebuffer& t = f.target;
+  const int32_t* xy = f.screenXY.data();
+  const int32_t X[3] = {xy[2 * v[0]], xy[2 * v[1]], xy[2 * v[2]]};
+  const int32_t Y[3] = {xy[2 * v[0] + 1], xy[2 * v[1] + 1], xy[2 * v[2] + 1]};
+
+  // Twice the signed area, E of edge 0 -> 1 at vertex 2. Zero: a line or a point,
+  // which covers no pixel centre in any consistent rule; draw nothing.
+  int64_t area = (int64_t(X[1]) - X[0]) * (int64_t(Y[2]) - Y[0]) - (int64_t(Y[1]) - Y[0]) * (int64_t(X[2]) - X[0]);
+  if (area == 0) return 0;
+
+  // Bounding box of the pixel centres the triangle can cover, clipped to the target.
+  int minX = std::max(first_centre(std::min({X[0], X[1], X[2]})), 0);
+  int maxX = std::min(last_centre(std::max({X[0], X[1], X[2]})), t.width - 1);
+  int minY = std::max(first_centre(std::min({Y[0], Y[1], Y[2]})), 0);
+  int maxY = std::min(last_centre(std::max({Y[0], Y[1], Y[2]})), t.height - 1);
+  if (minX > maxX || minY > maxY) return 0;
+
+  // Orientation. Culling is the view stage's; what reaches us may wind either way
+  // (a positive area is clockwise as seen on screen, because y points down).
+  // Edge i is the one opposite vertex i. For a negative area run every edge the other
+  // way round (the same as swapping vertices 1 and 2), so the interior is always
+  // E > 0 and E_i(vertex i) = |area|: then b_i = E_i / |area| is vertex i's
+  // barycentric in the order the shader loaded, whichever the winding.
+  const bool positive = area > 0;
+  const int64_t px = int64_t(minX) * kSubpixel + kSubpixel / 2;
+  const int64_t py = int64_t(minY) * kSubpixel + kSubpixel / 2;
+  Edge e[3];
+  for (int i = 0; i < 3; ++i) {
+    int a = positive ? (i + 1) % 3 : (i + 2) % 3, b = positive ? (i + 2) % 3 : (i + 1) % 3;
+    e[i] = make_edge(X[a], Y[a], X[b], Y[b], px, py);
+  }
+  Box box{minX, maxX, minY, maxY, 1.0f / float(positive ? area : -area),
+          glm::vec3(f.screenZ[v[0]], f.screenZ[v[1]], f.screenZ[v[2]])};
+  shader.triangle(v, id);
+
+  // int32 is exact when the vertices span less than 2^14 subpixels (64 pixels) each
+  // way: every |dx|, |dy| < 2^14 and every |p - a| < 2^14 + 2^9 over the box, so
+  // |E| < 2^29.1, with room to spare below 2^31.
+  const int32_t spanX = std::max({X[0], X[1], X[2]}) - std::min({X[0], X[1], X[2]});
+  const int32_t spanY = std::max({Y[0], Y[1], Y[2]}) - std::min({Y[0], Y[1], Y[2]});
+  if (spanX < (1 << 14) && spanY < (1 << 14)) return fill<int32_t>(t, shader, e, box);
+  return fill<int64_t>(t, shader, e, box);
+}
+
+}  // namespace
+
+void raster_halfspace(Frame& f) {
+  raster::with_shader(f, [&](auto& shader) {
+    const uint32_t* tris = f.drawTris.data();
+    const uint32_t n = uint32_t(f.drawTris.size() / 3);
+    uint64_t written = 0;
+    for (uint32_t i = 0; i < n; ++i) written += draw_triangle(f, shader, tris + 3 * i, f.drawIds[i]);
+    f.pixelsWritten += written;
+  });
+}
+
+}  // namespace easel
