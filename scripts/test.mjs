@@ -125,7 +125,8 @@ fs.mkdirSync(reports, { recursive: true });
 // ---- build: Vite ------------------------------------------------------------------
 {
   console.log('\ntest: vite build');
-  const code = await run(bin('vite'), ['build', '--logLevel', 'warn']);
+  // Under the build lock: dist/ must copy a finished WebAssembly module.
+  const code = await run('flock', ['/tmp/easel-make.lock', bin('vite'), 'build', '--logLevel', 'warn']);
   if (code !== 0) {
     total.failed += 1;
     notes.push(`build failed (${code === -1 ? 'crash' : `code ${code}`})`);

@@ -1,6 +1,6 @@
 # Builds the C++ core twice for the browser (plain memory, and shared memory for
 # cross-origin isolated pages) and once natively. Incremental: only changed sources
-# are recompiled.
+# are recompiled (all of them when this file's flags change).
 #   make            the two WebAssembly modules, into web/public/wasm/
 #   make native     a native static library with sanitizers (build/native/)
 
@@ -12,7 +12,7 @@ INC  := build/include
 # GLM is reached through a folder that holds only a link to it.
 GLM_DIR ?= /usr/include/glm
 CXXFLAGS_COMMON := -std=c++17 -O3 -Wall -Wextra -Isrc -I$(INC) -fno-exceptions -fno-rtti -DGLM_FORCE_XYZW_ONLY
-EMFLAGS := -msimd128
+EMFLAGS := -msimd128 -mnontrapping-fptoint
 LDFLAGS_WEB := -sMODULARIZE -sEXPORT_ES6 -sENVIRONMENT=web,worker -sALLOW_MEMORY_GROWTH \
   -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=2GB -sFILESYSTEM=0 \
   -sEXPORTED_RUNTIME_METHODS=['UTF8ToString','stringToUTF8','lengthBytesUTF8'] \
@@ -32,15 +32,15 @@ $(INC)/glm:
 	@mkdir -p $(INC)
 	ln -sfn $(GLM_DIR) $(INC)/glm
 
-build/st/%.o: src/%.cpp | $(INC)/glm
+build/st/%.o: src/%.cpp Makefile | $(INC)/glm
 	@mkdir -p $(dir $@)
 	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -MMD -MP -c $< -o $@
 
-build/mt/%.o: src/%.cpp | $(INC)/glm
+build/mt/%.o: src/%.cpp Makefile | $(INC)/glm
 	@mkdir -p $(dir $@)
 	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -pthread -MMD -MP -c $< -o $@
 
-build/native/%.o: src/%.cpp
+build/native/%.o: src/%.cpp Makefile | $(INC)/glm
 	@mkdir -p $(dir $@)
 	$(CXX) $(CXXFLAGS_COMMON) -O1 -g -fsanitize=address,undefined -MMD -MP -c $< -o $@
 
@@ -56,6 +56,13 @@ $(OUT)/easel-mt.mjs: $(OBJ_MT)
 native: build/native/libeasel.a
 build/native/libeasel.a: $(OBJ_NV)
 	ar rcs $@ $^
+
+# make check: the native stress check of the pipeline through the C API
+# (tools/check.cpp), linked with the sanitized library; a sanitizer report ends it.
+check: build/native/check
+build/native/check: tools/check.cpp build/native/libeasel.a
+	$(CXX) $(CXXFLAGS_COMMON) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $< build/native/libeasel.a -o $@
+.PHONY: check
 
 clean:
 	rm -rf build $(OUT)

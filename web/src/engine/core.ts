@@ -99,6 +99,8 @@ export class EaselCore {
   private rasterName = 'halfspace';
   private debugName: DebugView = 'none';
   private scratch = 0; // 64 bytes of heap for passing small arrays
+  private readonly lastStats: Stats = { trianglesIn: 0, trianglesDrawn: 0, pixelsWritten: 0, allocationsLastFrame: 0, heapBytes: 0, streams: [] };
+  private streamBits = 0;
 
   constructor(module: Module) {
     this.module = module;
@@ -302,17 +304,24 @@ export class EaselCore {
     return ptr ? new Float32Array(this.module.HEAPU8.buffer, ptr, this.width * this.height).slice() : null;
   }
 
+  /**
+   * The last frame's statistics. The same object every call, refreshed in place,
+   * so a render loop that reads it each frame allocates nothing (house rule 1).
+   */
   stats(): Stats {
     const m = this.module;
+    const s = this.lastStats;
     const bits = m._easel_stat_streams();
-    return {
-      trianglesIn: m._easel_stat_triangles_in(),
-      trianglesDrawn: m._easel_stat_triangles_drawn(),
-      pixelsWritten: m._easel_stat_pixels_written(),
-      allocationsLastFrame: m._easel_stat_allocations(),
-      heapBytes: m._easel_heap_bytes(),
-      streams: STREAMS.filter((_, i) => bits & (1 << i)),
-    };
+    if (bits !== this.streamBits) {
+      this.streamBits = bits;
+      s.streams = STREAMS.filter((_, i) => bits & (1 << i));
+    }
+    s.trianglesIn = m._easel_stat_triangles_in();
+    s.trianglesDrawn = m._easel_stat_triangles_drawn();
+    s.pixelsWritten = m._easel_stat_pixels_written();
+    s.allocationsLastFrame = m._easel_stat_allocations();
+    s.heapBytes = m._easel_heap_bytes();
+    return s;
   }
 
   /** A copy of a vertex stream of the frame in progress ('position', 'normal', 'color', 'uv', 'tangent'). */
