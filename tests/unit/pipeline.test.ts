@@ -310,3 +310,39 @@ describe('C API checks', () => {
     core.endFrame();
   });
 });
+
+describe('lighting', () => {
+  const full = () => {
+    core.loadShape('cube');
+    core.set({
+      width: 32, height: 32, shading: 'flat', debug: 'none', cull: true, zbuffer: true, background: [0, 0, 0],
+      camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 20 },
+    });
+  };
+  const centre = () => {
+    core.render();
+    const { rgba, width, height } = core.pixels();
+    const i = 4 * ((height / 2) * width + width / 2);
+    return [rgba[i], rgba[i + 1], rgba[i + 2]];
+  };
+
+  it('lights with the material and lights it is given', () => {
+    full();
+    // Ambient only: the albedo times the ambient weight, whatever the lights.
+    core.set({ material: { albedo: [1, 0.5, 0.25], ambient: 1, diffuse: 0, specular: 0 }, lights: [] });
+    expect(centre()).toEqual([255, 128, 64]);
+    // One white light straight at the front face: ambient + diffuse * N.L = 0.2 + 0.5.
+    core.set({
+      material: { albedo: [1, 1, 1], ambient: 0.2, diffuse: 0.5, specular: 0 },
+      lights: [{ kind: 'directional', direction: [0, 0, 1] }],
+    });
+    expect(centre()).toEqual([179, 179, 179]);
+  });
+
+  it('refuses bad lights and materials by name', () => {
+    expect(() => core.set({ material: { albedo: [2, 0, 0] } })).toThrow(/albedo must be three numbers from 0 to 1/);
+    expect(() => core.set({ lights: [{ kind: 'directional', direction: [0, 0, 0] }] })).toThrow(/lights\[0\]: a directional light needs a nonzero direction/);
+    expect(() => core.set({ lights: Array(5).fill({ kind: 'point', position: [0, 0, 1] }) })).toThrow(/from 0 to 4 lights/);
+    expect(() => core.set({ lights: [{ kind: 'spot', position: [0, 0, 1] } as never] })).toThrow(/lights\[0\]\.kind: 'spot'/);
+  });
+});

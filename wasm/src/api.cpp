@@ -254,6 +254,41 @@ EXPORT int easel_set_camera(const float* eye, const float* target, const float* 
   return 0;
 }
 
+// ---- Lighting --------------------------------------------------------------
+
+EXPORT int easel_set_material(const float* albedo, float ambient, float diffuse, float specular, float shininess) {
+  if (!between_frames("set_material")) return -1;
+  if (!albedo || !finite(albedo, 3) || albedo[0] < 0 || albedo[1] < 0 || albedo[2] < 0 || albedo[0] > 1 ||
+      albedo[1] > 1 || albedo[2] > 1)
+    return fail("material: albedo must be three numbers from 0 to 1");
+  for (float k : {ambient, diffuse, specular})
+    if (!(k >= 0 && k <= 1)) return fail("material: ambient, diffuse and specular must each be from 0 to 1");
+  if (!(shininess >= 1 && shininess <= 4096)) return fail("material: shininess must be from 1 to 4096");
+  g_scene.material = Material{glm::vec3(albedo[0], albedo[1], albedo[2]), ambient, diffuse, specular, shininess};
+  return 0;
+}
+
+// Lights in world space, 7 floats each: kind (0 directional, 1 point), then the
+// direction towards the light or the position, then the colour.
+EXPORT int easel_set_lights(const float* data, int count) {
+  if (!between_frames("set_lights")) return -1;
+  if (count < 0 || count > kMaxLights) return fail("lights: from 0 to " + std::to_string(kMaxLights) + " lights");
+  Lights lights;
+  for (int i = 0; i < count; ++i) {
+    const float* l = data + 7 * i;
+    const std::string which = "lights[" + std::to_string(i) + "]";
+    if (!finite(l, 7)) return fail(which + ": every value must be a finite number");
+    if (l[0] != 0 && l[0] != 1) return fail(which + ": kind must be directional or point");
+    glm::vec3 v(l[1], l[2], l[3]), color(l[4], l[5], l[6]);
+    if (l[0] == 0 && !(glm::length(v) > 0)) return fail(which + ": a directional light needs a nonzero direction");
+    if (color.x < 0 || color.y < 0 || color.z < 0) return fail(which + ": colour must not be negative");
+    lights.light[i] = Light{LightKind(int(l[0])), l[0] == 0 ? glm::normalize(v) : v, color};
+  }
+  lights.count = count;
+  g_scene.lights = lights;
+  return 0;
+}
+
 // ---- Textures from JavaScript ---------------------------------------------
 
 EXPORT int easel_set_texture_rgba(const uint8_t* rgba, int width, int height) {

@@ -43,7 +43,22 @@ export interface Options {
   texture?: { filter?: 'nearest' | 'bilinear'; wrap?: 'repeat' | 'clamp' };
   /** The clear colour, r g b from 0 to 255. */
   background?: number[];
+  material?: Material;
+  /** World-space lights (at most 4); they replace the current ones. */
+  lights?: Light[];
 }
+
+export interface Material {
+  albedo?: number[];
+  ambient?: number;
+  diffuse?: number;
+  specular?: number;
+  shininess?: number;
+}
+
+export type Light =
+  | { kind: 'directional'; direction: number[]; color?: number[] }
+  | { kind: 'point'; position: number[]; color?: number[] };
 
 export interface MeshInput {
   positions: Float32Array;
@@ -90,7 +105,7 @@ function oneOf<T extends readonly string[]>(what: string, value: string, names: 
 function vec3(what: string, v: number[] | undefined, fallback: number[]): number[] {
   const r = v ?? fallback;
   if (!Array.isArray(r) || r.length !== 3 || !r.every((x) => typeof x === 'number'))
-    throw new Error(`camera: ${what} must be an array of three numbers`);
+    throw new Error(`${what} must be an array of three numbers`);
   return r;
 }
 
@@ -228,6 +243,8 @@ export class EaselCore {
       this.debugName = o.debug;
     }
     if (o.camera !== undefined) this.setCamera(o.camera);
+    if (o.material !== undefined) this.setMaterial(o.material);
+    if (o.lights !== undefined) this.setLights(o.lights);
     if (o.background !== undefined) {
       const [r, g, b] = o.background;
       if (![r, g, b].every((c) => Number.isInteger(c) && c >= 0 && c <= 255))
@@ -245,10 +262,32 @@ export class EaselCore {
     return this.debugName;
   }
 
+  private setMaterial(mat: Material): void {
+    const a = vec3('material albedo', mat.albedo, [0.8, 0.8, 0.8]);
+    const p = this.floats(a);
+    this.check(this.module._easel_set_material(p, mat.ambient ?? 0.12, mat.diffuse ?? 0.85, mat.specular ?? 0.35, mat.shininess ?? 32));
+  }
+
+  private setLights(lights: Light[]): void {
+    if (!Array.isArray(lights)) throw new Error('lights: an array of lights');
+    const data = lights.flatMap((l, i) => {
+      const kind = oneOf(`lights[${i}].kind`, l?.kind, ['directional', 'point'] as const);
+      const v = kind === 0 ? (l as { direction: number[] }).direction : (l as { position: number[] }).position;
+      return [kind, ...vec3(`lights[${i}] ${kind ? 'position' : 'direction'}`, v, []), ...vec3(`lights[${i}].color`, l.color, [1, 1, 1])];
+    });
+    const p = this.module._malloc(Math.max(data.length, 1) * 4);
+    try {
+      new Float32Array(this.module.HEAPU8.buffer, p, data.length).set(data);
+      this.check(this.module._easel_set_lights(p, lights.length));
+    } finally {
+      this.module._free(p);
+    }
+  }
+
   private setCamera(c: CameraOptions): void {
-    const eye = vec3('eye', c.eye, []);
-    const target = vec3('target', c.target, []);
-    const up = vec3('up', c.up, [0, 1, 0]);
+    const eye = vec3('camera: eye', c.eye, []);
+    const target = vec3('camera: target', c.target, []);
+    const up = vec3('camera: up', c.up, [0, 1, 0]);
     const projection = oneOf('camera projection', c.projection ?? 'perspective', ['perspective', 'orthographic'] as const);
     const p = this.floats([...eye, ...target, ...up]);
     this.check(this.module._easel_set_camera(p, p + 12, p + 24, c.fovY ?? 45, c.orthoHeight ?? 0, c.near ?? 0, c.far ?? 0, projection));

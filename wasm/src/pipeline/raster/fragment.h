@@ -230,5 +230,18 @@ void with_shader(const Frame& f, Fn&& fn) {
   }
 }
 
+// A rasterizer's whole stage: draw(frame, shader, vertices, id) for every triangle
+// in draw order, returning the fragments it wrote.
+template <class Draw>
+void draw_triangles(Frame& f, Draw&& draw) {
+  with_shader(f, [&](auto& shader) {
+    const uint32_t* tris = f.drawTris.data();
+    const uint32_t n = uint32_t(f.drawIds.size());
+    uint64_t written = 0;
+    for (uint32_t i = 0; i < n; ++i) written += draw(f, shader, tris + 3 * i, f.drawIds[i]);
+    f.pixelsWritten += written;
+  });
+}
+
 }  // namespace raster
 }  // namespace easel

@@ -150,12 +150,8 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
 }  // namespace
 
 void raster_halfspace(Frame& f) {
-  raster::with_shader(f, [&](auto& shader) {
-    const uint32_t* tris = f.drawTris.data();
-    const uint32_t n = uint32_t(f.drawTris.size() / 3);
-    uint64_t written = 0;
-    for (uint32_t i = 0; i < n; ++i) written += draw_triangle(f, shader, tris + 3 * i, f.drawIds[i]);
-    f.pixelsWritten += written;
+  raster::draw_triangles(f, [](const Frame& fr, auto& shader, const uint32_t* v, uint32_t id) {
+    return draw_triangle(fr, shader, v, id);
   });
 }
 
