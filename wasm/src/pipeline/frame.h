@@ -64,10 +64,10 @@ struct Frame {
   Stream<float> lines;        // wireframe: x0 y0 z0 x1 y1 z1 per segment, clipped to the viewport
   Stream<float> clip;         // x y z w clip coordinates per screen vertex (screen stage)
 
-  // Per-frame constants, set by the view stage.
+  // Per-frame constants, set before the first stage (pipeline/camera.h).
   glm::mat4 viewMatrix{1.0f};
   glm::mat4 projMatrix{1.0f};
-  Lights lights;       // world space until the view stage turns them into view space
+  Lights lights;       // in view space
   Material material;
   const Texture* texture = nullptr;   // null when the scene has none
   const float* heightMap = nullptr;   // texture-sized heights in [0, 1], for bump

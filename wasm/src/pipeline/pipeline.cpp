@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/allocations.h"
+#include "pipeline/camera.h"
 #include "pipeline/raster/raster.h"
 #include "pipeline/stages.h"
 
@@ -79,6 +80,7 @@ void Pipeline::beginFrame(int target) {
   frame_.streams = streams;
   frame_.material = scene.material;
   frame_.lights = scene.lights;
+  set_frame_constants(frame_);
   frame_.texture = scene.texture.empty() ? nullptr : &scene.texture;
   frame_.heightMap = scene.heightMap.empty() ? nullptr : scene.heightMap.data();
   sizeStreams(streams);

@@ -10,8 +10,6 @@
 // overflow. Inside the guard band the raster stage's bounding box does the rest.
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "pipeline/lines.h"
 #include "pipeline/raster/raster.h"
 #include "pipeline/stages.h"
@@ -45,17 +43,6 @@ uint32_t outcode(const float* c, float guard) {
     if (distance(c, p, p <= kFar ? 1.0f : guard) < 0) code |= 1u << (p + kGuardShift);
   }
   return code;
-}
-
-glm::mat4 projection(const Camera& c, float aspect) {
-  if (c.projection == Projection::Perspective)
-    return glm::perspective(glm::radians(c.fovY), aspect, c.near, c.far);
-  float h = c.orthoHeight;
-  if (h <= 0) {
-    glm::vec3 d(c.target[0] - c.eye[0], c.target[1] - c.eye[1], c.target[2] - c.eye[2]);
-    h = 2 * glm::length(d) * std::tan(glm::radians(c.fovY) / 2);
-  }
-  return glm::ortho(-h * aspect / 2, h * aspect / 2, -h / 2, h / 2, c.near, c.far);
 }
 
 void append_lerp(Stream<float>& s, int width, uint32_t a, uint32_t b, float t) {
@@ -151,9 +138,7 @@ void to_screen(Frame& f) {
 }  // namespace
 
 void stage_screen(Frame& f) {
-  const Camera& camera = f.options->camera;
   const float W = float(f.target.width), H = float(f.target.height);
-  f.projMatrix = projection(camera, W / H);
   const uint32_t V = f.vertexCount();
   f.clip.resize(4 * size_t(V));
   for (uint32_t v = 0; v < V; ++v) {

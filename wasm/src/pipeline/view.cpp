@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cstring>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "pipeline/stages.h"
 #include "pipeline/transform.h"
 #include "scene/scene.h"
@@ -16,16 +14,6 @@ namespace {
 
 glm::vec3 vec(const float* a) { return {a[0], a[1], a[2]}; }
 glm::vec3 at(const Stream<float>& s, uint32_t v) { return vec(s.data() + 3 * v); }
-
-glm::mat4 look_at(const Camera& c) { return glm::lookAt(vec(c.eye), vec(c.target), vec(c.up)); }
-
-void lights_to_view(Lights& lights, const glm::mat4& view) {
-  for (int i = 0; i < lights.count; ++i) {
-    Light& l = lights.light[i];
-    l.vector = l.kind == LightKind::Directional ? glm::normalize(glm::mat3(view) * l.vector)
-                                                : glm::vec3(view * glm::vec4(l.vector, 1.0f));
-  }
-}
 
 // Seen from the eye, a front face winds counter-clockwise: its normal points back
 // towards the eye. Perspective: the eye is at the origin; orthographic: along +z.
@@ -109,13 +97,11 @@ void light_vertices(Frame& f) {
 }  // namespace
 
 void stage_view(Frame& f) {
-  f.viewMatrix = look_at(f.options->camera);
   const uint32_t V = f.vertexCount();
   transform_points(f.position.data(), f.position.data(), 0, V, f.viewMatrix);
   const glm::mat3 rotation(f.viewMatrix);
   if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), 0, V, rotation);
   if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), 0, V, rotation);
-  lights_to_view(f.lights, f.viewMatrix);
 
   cull(f);
   const Shading s = f.options->shading;

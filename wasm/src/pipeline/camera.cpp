@@ -1,0 +1,33 @@
+#include "pipeline/camera.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace easel {
+
+namespace {
+glm::vec3 vec(const float* a) { return {a[0], a[1], a[2]}; }
+}  // namespace
+
+glm::mat4 view_matrix(const Camera& c) { return glm::lookAt(vec(c.eye), vec(c.target), vec(c.up)); }
+
+glm::mat4 projection_matrix(const Camera& c, float aspect) {
+  if (c.projection == Projection::Perspective) return glm::perspective(glm::radians(c.fovY), aspect, c.near, c.far);
+  float h = c.orthoHeight;
+  if (h <= 0) h = 2 * glm::length(vec(c.target) - vec(c.eye)) * std::tan(glm::radians(c.fovY) / 2);
+  return glm::ortho(-h * aspect / 2, h * aspect / 2, -h / 2, h / 2, c.near, c.far);
+}
+
+void set_frame_constants(Frame& f) {
+  const Options& o = *f.options;
+  f.viewMatrix = view_matrix(o.camera);
+  f.projMatrix = projection_matrix(o.camera, float(o.width) / float(o.height));
+  for (int i = 0; i < f.lights.count; ++i) {
+    Light& l = f.lights.light[i];
+    l.vector = l.kind == LightKind::Directional ? glm::normalize(glm::mat3(f.viewMatrix) * l.vector)
+                                                : glm::vec3(f.viewMatrix * glm::vec4(l.vector, 1.0f));
+  }
+}
+
+}  // namespace easel

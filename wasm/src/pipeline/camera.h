@@ -1,0 +1,15 @@
+// The frame's constants: the camera's view and projection matrices and the lights
+// in view space, worked out once per frame before any stage runs, so a stage
+// written by a student finds them ready whichever stages it replaces.
+#pragma once
+#include "pipeline/frame.h"
+
+namespace easel {
+
+glm::mat4 view_matrix(const Camera& c);                   // world -> view: the eye at the origin, looking down -z
+glm::mat4 projection_matrix(const Camera& c, float aspect);  // view -> clip, OpenGL's conventions
+
+// Sets f.viewMatrix, f.projMatrix, and turns f.lights (world space) into view space.
+void set_frame_constants(Frame& f);
+
+}  // namespace easel
