@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "pipeline/contract.h"
 #include "pipeline/pipeline.h"
 #include "scene/loaders.h"
 #include "scene/scene.h"
@@ -367,17 +368,117 @@ EXPORT double easel_heap_bytes() {
 #endif
 }
 
-// A vertex stream of the frame in progress, by its StreamBit number (0 position,
-// 1 normal, 2 color, 3 uv, 4 tangent): its first float and its length in floats.
+// ---- The frame's streams, for stages written in JavaScript ---------------
+// Each stream by number: its first element, its length in elements, and (for
+// those a stage writes) a resize that keeps the capacity from frame to frame.
+// The numbers are FrameStream's below; web/src/engine/streams.ts names them.
+
 namespace {
-const Stream<float>* vertex_stream(int bit) {
+
+enum FrameStream : int {
+  kPositionS, kNormalS, kColorS, kUVS, kTangentS,  // vertex streams, float
+  kFaceColorS,                                     // 3 floats per list triangle
+  kVisibleS,                                       // uint32 triangle numbers
+  kScreenXYS, kScreenZS, kScreenInvWS,             // per screen vertex
+  kDrawTrisS, kDrawIdsS,                           // uint32
+  kListPositionS, kListNormalS, kListIndexS,       // the assembled list: read only
+  kFrameStreamCount
+};
+
+struct StreamRef {
+  void* data;
+  size_t size;
+  bool writable;
+};
+
+template <class T>
+StreamRef ref(const Stream<T>& s, bool writable) { return {s.empty() ? nullptr : (void*)s.data(), s.size(), writable}; }
+
+StreamRef frame_stream(int id) {
   Frame& f = g_pipeline.frame();
-  const Stream<float>* s[] = {&f.position, &f.normal, &f.color, &f.uv, &f.tangent};
-  return bit >= 0 && bit < 5 ? s[bit] : nullptr;
+  switch (id) {
+    case kPositionS: return ref(f.position, true);
+    case kNormalS: return ref(f.normal, true);
+    case kColorS: return ref(f.color, true);
+    case kUVS: return ref(f.uv, true);
+    case kTangentS: return ref(f.tangent, true);
+    case kFaceColorS: return ref(f.faceColor, true);
+    case kVisibleS: return ref(f.visible, true);
+    case kScreenXYS: return ref(f.screenXY, true);
+    case kScreenZS: return ref(f.screenZ, true);
+    case kScreenInvWS: return ref(f.screenInvW, true);
+    case kDrawTrisS: return ref(f.drawTris, true);
+    case kDrawIdsS: return ref(f.drawIds, true);
+    case kListPositionS: return ref(f.list->positions, false);
+    case kListNormalS: return ref(f.list->normals, false);
+    default: return ref(f.list->indices, false);
+  }
 }
+
+template <class T>
+void* resize(Stream<T>& s, uint32_t n) {
+  s.resize(n);
+  return s.empty() ? nullptr : s.data();
+}
+
 }  // namespace
-EXPORT const float* easel_stream(int bit) { return vertex_stream(bit) ? data_or_null(*vertex_stream(bit)) : nullptr; }
-EXPORT uint32_t easel_stream_length(int bit) { return vertex_stream(bit) ? uint32_t(vertex_stream(bit)->size()) : 0; }
+
+EXPORT void* easel_frame_stream(int id) { return id >= 0 && id < kFrameStreamCount && in_frame() ? frame_stream(id).data : nullptr; }
+EXPORT uint32_t easel_frame_stream_length(int id) {
+  return id >= 0 && id < kFrameStreamCount && in_frame() ? uint32_t(frame_stream(id).size) : 0;
+}
+
+// Resizes a stream the stages write to n elements; returns its first element, or
+// null with a message. Growing keeps what was there.
+EXPORT void* easel_frame_stream_resize(int id, uint32_t n) {
+  if (!in_frame()) return fail("resize: streams can be resized only during a frame"), nullptr;
+  if (id < 0 || id >= kFrameStreamCount) return fail("resize: no stream " + std::to_string(id)), nullptr;
+  if (!frame_stream(id).writable) return fail("resize: the triangle list is read only"), nullptr;
+  if (n > (1u << 27)) return fail("resize: " + std::to_string(n) + " elements is more than the limit of 2^27"), nullptr;
+  Frame& f = g_pipeline.frame();
+  switch (id) {
+    case kPositionS: return resize(f.position, n);
+    case kNormalS: return resize(f.normal, n);
+    case kColorS: return resize(f.color, n);
+    case kUVS: return resize(f.uv, n);
+    case kTangentS: return resize(f.tangent, n);
+    case kFaceColorS: return resize(f.faceColor, n);
+    case kVisibleS: return resize(f.visible, n);
+    case kScreenXYS: return resize(f.screenXY, n);
+    case kScreenZS: return resize(f.screenZ, n);
+    case kScreenInvWS: return resize(f.screenInvW, n);
+    case kDrawTrisS: return resize(f.drawTris, n);
+    default: return resize(f.drawIds, n);
+  }
+}
+
+// The frame's matrices, 16 floats each, column-major: 0 view, 1 projection, and
+// for object i, 2 + 2i its object transform and 3 + 2i its world transform.
+EXPORT const float* easel_frame_matrix(uint32_t which) {
+  Frame& f = g_pipeline.frame();
+  if (which == 0) return &f.viewMatrix[0][0];
+  if (which == 1) return &f.projMatrix[0][0];
+  const uint32_t object = (which - 2) / 2;
+  if (!in_frame() || object >= f.list->objects.size()) return nullptr;
+  const ObjectRange& o = f.list->objects[object];
+  return which % 2 == 0 ? &o.object[0][0] : &o.world[0][0];
+}
+
+EXPORT uint32_t easel_frame_object_count() { return in_frame() ? uint32_t(g_pipeline.frame().list->objects.size()) : 0; }
+EXPORT uint32_t easel_frame_object_first_vertex(uint32_t i) {
+  return i < easel_frame_object_count() ? g_pipeline.frame().list->objects[i].firstVertex : 0;
+}
+EXPORT uint32_t easel_frame_object_vertex_count(uint32_t i) {
+  return i < easel_frame_object_count() ? g_pipeline.frame().list->objects[i].vertexCount : 0;
+}
+
+// The contract check after a stage the page ran in place of the reference one.
+EXPORT int easel_check_stage(int stage) {
+  if (!in_frame()) return fail("check_stage: no frame begun");
+  if (stage < 0 || stage >= kStageCount) return fail("check_stage: no stage " + std::to_string(stage));
+  std::string message;
+  return check_after_stage(g_pipeline.frame(), Stage(stage), message) ? 0 : fail(message);
+}
 
 // The screen stage's output, for a raster stage written in JavaScript.
 EXPORT uint32_t easel_screen_vertex_count() { return uint32_t(g_pipeline.frame().screenZ.size()); }

@@ -365,11 +365,11 @@ export class EaselCore {
 
   /** A copy of a vertex stream of the frame in progress ('position', 'normal', 'color', 'uv', 'tangent'). */
   stream(name: string): Float32Array {
-    const bit = oneOf('stream', name, STREAMS);
-    if (bit > 4) throw new Error(`stream: '${name}' is not a vertex stream`);
+    const id = oneOf('stream', name, STREAMS);
+    if (id > 4) throw new Error(`stream: '${name}' is not a vertex stream`);
     const m = this.module;
-    const ptr = m._easel_stream(bit);
-    return ptr ? new Float32Array(m.HEAPU8.buffer, ptr, m._easel_stream_length(bit)).slice() : new Float32Array(0);
+    const ptr = m._easel_frame_stream(id);
+    return ptr ? new Float32Array(m.HEAPU8.buffer, ptr, m._easel_frame_stream_length(id)).slice() : new Float32Array(0);
   }
 
   screenOutput(): ScreenOutput {

@@ -1,0 +1,120 @@
+#include "pipeline/contract.h"
+
+#include <cmath>
+
+#include "pipeline/raster/raster.h"
+#include "scene/scene.h"
+
+namespace easel {
+
+namespace {
+
+const char* kStageNames[kStageCount] = {"object", "world", "view", "screen", "raster"};
+
+// Collects the first failure, prefixed with the stage it followed.
+struct Report {
+  std::string& message;
+  const char* stage;
+  bool fail(const std::string& what) {
+    message = std::string("after the ") + stage + " stage: " + what;
+    return false;
+  }
+};
+
+std::string element(const char* stream, size_t i) { return std::string(stream) + "[" + std::to_string(i) + "]"; }
+
+bool finite_stream(Report& r, const char* name, const Stream<float>& s, int width) {
+  static const char* axis[4] = {"x", "y", "z", "w"};
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (std::isfinite(s[i])) continue;
+    std::string where = width > 1 ? " (vertex " + std::to_string(i / width) + ", " + axis[i % width] + ")" : "";
+    return r.fail(element(name, i) + " is " + (std::isnan(s[i]) ? "NaN" : "infinite") + where +
+                  "; every value must be a finite number");
+  }
+  return true;
+}
+
+bool stream_length(Report& r, const char* name, size_t have, size_t want, const char* per) {
+  if (have == want || have == 0) return true;
+  return r.fail(std::string(name) + " has " + std::to_string(have) + " values; expected " + std::to_string(want) + " (" + per + ")");
+}
+
+bool vertex_streams(Report& r, const Frame& f, uint32_t V) {
+  return stream_length(r, "position", f.position.size(), 3 * size_t(V), "3 per vertex") &&
+         stream_length(r, "normal", f.normal.size(), 3 * size_t(V), "3 per vertex") &&
+         stream_length(r, "color", f.color.size(), 3 * size_t(V), "3 per vertex") &&
+         finite_stream(r, "position", f.position, 3) && finite_stream(r, "normal", f.normal, 3) &&
+         finite_stream(r, "color", f.color, 3);
+}
+
+bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_t limit, const char* what) {
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i] >= limit)
+      return r.fail(element(name, i) + " = " + std::to_string(s[i]) + " is past the last " + what + " (the frame has " +
+                    std::to_string(limit) + " " + what + "s)");
+  return true;
+}
+
+bool view_output(Report& r, const Frame& f) {
+  const uint32_t T = f.list->triangleCount();
+  if (f.visible.size() > T)
+    return r.fail("visible has " + std::to_string(f.visible.size()) + " entries, more than the " + std::to_string(T) + " triangles");
+  return index_range(r, "visible", f.visible, T, "triangle") && finite_stream(r, "faceColor", f.faceColor, 3);
+}
+
+// Every vertex a drawn triangle uses must be inside the guard band with a usable
+// depth and 1/w; vertices no triangle uses may hold anything.
+bool screen_output(Report& r, const Frame& f) {
+  const uint32_t N = f.vertexCount();
+  if (!stream_length(r, "screenXY", f.screenXY.size(), 2 * size_t(N), "2 per vertex") ||
+      !stream_length(r, "screenZ", f.screenZ.size(), N, "1 per vertex") ||
+      !stream_length(r, "screenInvW", f.screenInvW.size(), N, "1 per vertex"))
+    return false;
+  if (f.drawTris.size() != 3 * f.drawIds.size())
+    return r.fail("drawTris has " + std::to_string(f.drawTris.size()) + " entries; expected 3 per drawId (" +
+                  std::to_string(3 * f.drawIds.size()) + ")");
+  if (!index_range(r, "drawTris", f.drawTris, uint32_t(f.screenZ.size()), "vertex") ||
+      !index_range(r, "drawIds", f.drawIds, f.list->triangleCount(), "triangle"))
+    return false;
+  const int64_t limit = int64_t(kGuardBandPixels) * kSubpixel;
+  for (size_t i = 0; i < f.drawTris.size(); ++i) {
+    const uint32_t v = f.drawTris[i];
+    for (int k = 0; k < 2; ++k)
+      if (std::llabs(int64_t(f.screenXY[2 * v + k])) >= limit)
+        return r.fail(element("screenXY", 2 * v + k) + " = " + std::to_string(f.screenXY[2 * v + k]) + " (vertex " +
+                      std::to_string(v) + ") is outside the guard band: |x|, |y| must stay below " +
+                      std::to_string(kGuardBandPixels) + " pixels, " + std::to_string(limit) + " in 1/256 pixel");
+    if (!(f.screenZ[v] >= 0 && f.screenZ[v] <= 1))
+      return r.fail(element("screenZ", v) + " = " + std::to_string(f.screenZ[v]) + " is outside 0..1 (window depth)");
+    if (!(f.screenInvW[v] > 0 && std::isfinite(f.screenInvW[v])))
+      return r.fail(element("screenInvW", v) + " = " + std::to_string(f.screenInvW[v]) + " must be a positive finite 1/w");
+  }
+  return true;
+}
+
+bool raster_output(Report& r, const Frame& f) {
+  const Framebuffer& t = f.target;
+  if (!t.depth) return true;
+  for (size_t i = 0, n = size_t(t.width) * t.height; i < n; ++i)
+    if (!(t.depth[i] >= 0 && t.depth[i] <= 1))
+      return r.fail(element("depth", i) + " (pixel " + std::to_string(i % t.width) + ", " + std::to_string(i / t.width) +
+                    ") = " + std::to_string(t.depth[i]) + " is outside 0..1");
+  return true;
+}
+
+}  // namespace
+
+bool check_after_stage(const Frame& f, Stage stage, std::string& message) {
+  Report r{message, kStageNames[int(stage)]};
+  const uint32_t V = f.list->vertexCount();
+  switch (stage) {
+    case Stage::Object:
+    case Stage::World: return vertex_streams(r, f, V);
+    case Stage::View: return vertex_streams(r, f, V) && view_output(r, f);
+    case Stage::Screen: return screen_output(r, f);
+    case Stage::Raster: return raster_output(r, f);
+  }
+  return true;
+}
+
+}  // namespace easel
