@@ -350,6 +350,7 @@ EXPORT int easel_render(int target) {
 }
 
 EXPORT uint32_t* easel_color_buffer(int target) { return target == 1 ? g_pipeline.colorBuffer(1) : g_pipeline.colorBuffer(0); }
+EXPORT uint32_t* easel_frame_color() { return g_pipeline.frame().target.color; }
 EXPORT const float* easel_depth_buffer() { return g_pipeline.frame().target.depth; }
 EXPORT const uint16_t* easel_overdraw_buffer() { return g_pipeline.frame().target.overdraw; }
 EXPORT int easel_width() { return g_pipeline.options.width; }
@@ -470,6 +471,43 @@ EXPORT uint32_t easel_frame_object_first_vertex(uint32_t i) {
 }
 EXPORT uint32_t easel_frame_object_vertex_count(uint32_t i) {
   return i < easel_frame_object_count() ? g_pipeline.frame().list->objects[i].vertexCount : 0;
+}
+
+// Light i of the frame, in view space: kind (0 directional, 1 point), the
+// direction towards it or its position, its colour. Returns the light count.
+EXPORT int easel_frame_light(int i, float* out) {
+  const Lights& l = g_pipeline.frame().lights;
+  if (i >= 0 && i < l.count && out) {
+    out[0] = float(int(l.light[i].kind));
+    for (int k = 0; k < 3; ++k) {
+      out[1 + k] = l.light[i].vector[k];
+      out[4 + k] = l.light[i].color[k];
+    }
+  }
+  return l.count;
+}
+
+// The material: albedo r g b, ambient, diffuse, specular, shininess.
+EXPORT void easel_frame_material(float* out) {
+  const Material& m = g_pipeline.frame().material;
+  const float v[8] = {m.albedo.x, m.albedo.y, m.albedo.z, m.ambient, m.diffuse, m.specular, m.shininess, 0};
+  std::memcpy(out, v, sizeof v);
+}
+
+// The camera the frame uses, near and far fitted: eye, target, up, fovY, near,
+// far, projection (0 perspective, 1 orthographic).
+EXPORT void easel_frame_camera(float* out) {
+  if (!g_pipeline.frame().options) return;
+  const Camera& c = g_pipeline.frame().options->camera;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = c.eye[k];
+    out[3 + k] = c.target[k];
+    out[6 + k] = c.up[k];
+  }
+  out[9] = c.fovY;
+  out[10] = c.near;
+  out[11] = c.far;
+  out[12] = float(int(c.projection));
 }
 
 // The contract check after a stage the page ran in place of the reference one.
