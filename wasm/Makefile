@@ -58,9 +58,9 @@ build/native/libeasel.a: $(OBJ_NV)
 	ar rcs $@ $^
 
 # make check: the native stress check of the pipeline through the C API
-# (tools/check.cpp), linked with the sanitized library; a sanitizer report ends it.
+# (tools/check.cpp), linked with the sanitized library; any sanitizer report fails it.
 check: build/native/check
-build/native/check: tools/check.cpp build/native/libeasel.a
+build/native/check: tools/check.cpp build/native/libeasel.a Makefile
 	$(CXX) $(CXXFLAGS_COMMON) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $< build/native/libeasel.a -o $@
 .PHONY: check
 
