@@ -297,6 +297,8 @@ describe('C API checks', () => {
     expect(() => core.loadMesh({ positions: nan, indices: new Uint32Array([0, 1, 2]) })).toThrow(/positions\[4\] is NaN \(vertex 1, y\)/);
     expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1, 2]), colors: new Float32Array(9).fill(2) })).toThrow(/outside 0\.\.1/);
     expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1]) })).toThrow(/multiple of 3/);
+    const uvs = new Float32Array([0, 0, 3e38, 0, 0, 1]);
+    expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1, 2]), uvs })).toThrow(/uvs\[2\] = .* is beyond \+-1e6/);
     expect(core.loadShape('cube').triangles).toBe(12);
     expect(core.module._easel_mesh_triangle_count()).toBe(12);
   });

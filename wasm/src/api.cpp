@@ -135,11 +135,14 @@ EXPORT int easel_load_mesh(const float* positions, uint32_t vertices, const uint
       if (colors[i] < 0 || colors[i] > 1)
         return fail("loadMesh: colors[" + std::to_string(i) + "] = " + std::to_string(colors[i]) + " is outside 0..1");
   Mesh mesh;
+  if (uvs) mesh.uvs.assign(uvs, uvs + size_t(vertices) * 2);
+  if (long i = first_uv_out_of_range(mesh.uvs); i >= 0)
+    return fail("loadMesh: uvs[" + std::to_string(i) + "] = " + std::to_string(uvs[i]) +
+                " is beyond +-1e6, where a float keeps no precision for texturing");
   mesh.positions.assign(positions, positions + size_t(vertices) * 3);
   mesh.indices.assign(indices, indices + size_t(triangles) * 3);
   if (normals) mesh.normals.assign(normals, normals + size_t(vertices) * 3);
   if (colors) mesh.colors.assign(colors, colors + size_t(vertices) * 3);
-  if (uvs) mesh.uvs.assign(uvs, uvs + size_t(vertices) * 2);
   g_scene.setSingle(std::move(mesh));
   return 0;
 }
@@ -274,6 +277,7 @@ EXPORT int easel_set_material(const float* albedo, float ambient, float diffuse,
 EXPORT int easel_set_lights(const float* data, int count) {
   if (!between_frames("set_lights")) return -1;
   if (count < 0 || count > kMaxLights) return fail("lights: from 0 to " + std::to_string(kMaxLights) + " lights");
+  if (count > 0 && !data) return fail("lights: no data for " + std::to_string(count) + " lights");
   Lights lights;
   for (int i = 0; i < count; ++i) {
     const float* l = data + 7 * i;

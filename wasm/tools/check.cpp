@@ -635,8 +635,9 @@ std::vector<MeshCase> mesh_cases() {
   }
   {
     // Texture coordinates near the ends of the float range, and far apart.
+    // The largest texture coordinates a mesh may bring (larger are refused, below).
     MeshCase& c = add("uv-extreme", {-1, -1, 0, 1, -1, 0, 0, 1, 0, 0, 0, 1}, {0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0});
-    c.uvs = {3e38f, -3e38f, -3e38f, 3e38f, 1e30f, 0, 0.5f, -1e30f};
+    c.uvs = {1e6f, -1e6f, -1e6f, 1e6f, 999999.9f, 0, 0.5f, -1e6f};
   }
   {
     // A vertex exactly where the point light is (world (3, 1, 4)).
@@ -788,6 +789,8 @@ void bad_input() {
   const float badColors[9] = {0, 0, 0, 1, 1, 1, 0.5f, 1.5f, 0};
   const float nanColors[9] = {0, 0, 0, 1, 1, 1, 0.5f, nan, 0};
   const float badUvs[6] = {0, 0, 1, inf, 0, 1};
+  const float hugeUvs[6] = {0, 0, 3e38f, 0, 0, 1};
+  REFUSED(easel_load_mesh(tri, 3, idx, 1, nullptr, nullptr, hugeUvs));
   REFUSED(easel_load_mesh(tri, 3, idx, 1, badNormals, nullptr, nullptr));
   REFUSED(easel_load_mesh(tri, 3, idx, 1, nullptr, badColors, nullptr));
   REFUSED(easel_load_mesh(tri, 3, idx, 1, nullptr, nanColors, nullptr));

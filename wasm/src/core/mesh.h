@@ -6,6 +6,18 @@
 
 namespace easel {
 
+// Texture coordinates larger than this keep less than 1/16 of a turn of precision
+// in a float, and blending two of them on a clip edge can overflow: refused where
+// meshes enter (house rule 4).
+constexpr float kMaxTextureCoordinate = 1e6f;
+
+// The index of the first texture coordinate beyond kMaxTextureCoordinate, or -1.
+inline long first_uv_out_of_range(const std::vector<float>& uvs) {
+  for (size_t i = 0; i < uvs.size(); ++i)
+    if (!(uvs[i] >= -kMaxTextureCoordinate && uvs[i] <= kMaxTextureCoordinate)) return long(i);
+  return -1;
+}
+
 struct Mesh {
   std::vector<float> positions;   // x y z per vertex
   std::vector<float> normals;     // empty, or x y z per vertex (unit length)

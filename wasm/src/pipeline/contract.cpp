@@ -39,12 +39,15 @@ bool stream_length(Report& r, const char* name, size_t have, size_t want, const 
   return r.fail(std::string(name) + " has " + std::to_string(have) + " values; expected " + std::to_string(want) + " (" + per + ")");
 }
 
-bool vertex_streams(Report& r, const Frame& f, uint32_t V) {
+// The vertex streams a stage writes: positions and normals from the object and
+// world stages, and the view stage's colours too. Streams a stage does not write
+// are not its to answer for.
+bool vertex_streams(Report& r, const Frame& f, uint32_t V, bool colors) {
   return stream_length(r, "position", f.position.size(), 3 * size_t(V), "3 per vertex") &&
          stream_length(r, "normal", f.normal.size(), 3 * size_t(V), "3 per vertex") &&
-         stream_length(r, "color", f.color.size(), 3 * size_t(V), "3 per vertex") &&
          finite_stream(r, "position", f.position, 3) && finite_stream(r, "normal", f.normal, 3) &&
-         finite_stream(r, "color", f.color, 3);
+         (!colors || (stream_length(r, "color", f.color.size(), 3 * size_t(V), "3 per vertex") &&
+                      finite_stream(r, "color", f.color, 3)));
 }
 
 bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_t limit, const char* what) {
@@ -109,8 +112,8 @@ bool check_after_stage(const Frame& f, Stage stage, std::string& message) {
   const uint32_t V = f.list->vertexCount();
   switch (stage) {
     case Stage::Object:
-    case Stage::World: return vertex_streams(r, f, V);
-    case Stage::View: return vertex_streams(r, f, V) && view_output(r, f);
+    case Stage::World: return vertex_streams(r, f, V, false);
+    case Stage::View: return vertex_streams(r, f, V, true) && view_output(r, f);
     case Stage::Screen: return screen_output(r, f);
     case Stage::Raster: return raster_output(r, f);
   }

@@ -62,6 +62,23 @@ uint32_t make_vertex(Frame& f, uint32_t a, uint32_t b, float t) {
   return f.vertexCount() - 1;
 }
 
+// The new vertex where edge a-b crosses plane p, put exactly on the plane: the
+// blend leaves it a rounding error to either side, which would put its depth a
+// hair outside 0..1 (near and far) or its x, y outside the guard band.
+uint32_t vertex_on_plane(Frame& f, uint32_t a, uint32_t b, float t, int p, float g) {
+  uint32_t v = make_vertex(f, a, b, t);
+  float* c = &f.clip[4 * v];
+  switch (p) {
+    case kNear: c[2] = -c[3]; break;
+    case kFar: c[2] = c[3]; break;
+    case kLeft: c[0] = -g * c[3]; break;
+    case kRight: c[0] = g * c[3]; break;
+    case kBottom: c[1] = -g * c[3]; break;
+    default: c[1] = g * c[3]; break;
+  }
+  return v;
+}
+
 constexpr int kMaxPolygon = 3 + kPlaneCount;  // each plane adds at most one vertex
 
 // Sutherland-Hodgman: clips the polygon to each plane in `planes`; returns its size.
@@ -75,7 +92,7 @@ int clip_polygon(Frame& f, uint32_t* poly, int n, uint32_t planes, float guard) 
       uint32_t a = poly[i], b = poly[(i + 1) % n];
       float da = distance(&f.clip[4 * a], p, g), db = distance(&f.clip[4 * b], p, g);
       if (da >= 0) out[m++] = a;
-      if ((da >= 0) != (db >= 0)) out[m++] = make_vertex(f, a, b, da / (da - db));
+      if ((da >= 0) != (db >= 0)) out[m++] = vertex_on_plane(f, a, b, da / (da - db), p, g);
     }
     std::copy(out, out + m, poly);
     n = m;
@@ -130,7 +147,7 @@ void to_screen(Frame& f) {
     const float y = (0.5f - c[1] * iw * 0.5f) * H;  // row 0 at the top
     f.screenXY[2 * v] = int32_t(std::lrint(x * kSubpixel));
     f.screenXY[2 * v + 1] = int32_t(std::lrint(y * kSubpixel));
-    f.screenZ[v] = c[2] * iw * 0.5f + 0.5f;
+    f.screenZ[v] = glm::clamp(c[2] * iw * 0.5f + 0.5f, 0.0f, 1.0f);
     f.screenInvW[v] = iw;
   }
 }

@@ -1,6 +1,7 @@
 // Transforms over whole vertex streams: the inner loops of the object, world and
 // view stages.
 #pragma once
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
@@ -18,20 +19,28 @@ inline void transform_points(const float* in, float* out, uint32_t first, uint32
   }
 }
 
-// d = normalize(M * d) for directions (normals take the inverse transpose of the
-// point transform, tangents the transform itself). A zero vector stays zero.
+// d = normalize(M * d) for directions (normals take normal_matrix of the point
+// transform, tangents the transform itself). A zero vector stays zero.
 inline void transform_directions(const float* in, float* out, uint32_t first, uint32_t count, const glm::mat3& m) {
   for (uint32_t v = first; v < first + count; ++v) {
     const float* d = in + 3 * v;
     glm::vec3 q = m * glm::vec3(d[0], d[1], d[2]);
     float len2 = glm::dot(q, q);
-    q = len2 > 0 ? q * (1.0f / glm::sqrt(len2)) : q;
+    q = len2 > 0 && std::isfinite(len2) ? q * (1.0f / glm::sqrt(len2)) : glm::vec3(0.0f);
     out[3 * v] = q.x;
     out[3 * v + 1] = q.y;
     out[3 * v + 2] = q.z;
   }
 }
 
-inline glm::mat3 normal_matrix(const glm::mat4& m) { return glm::transpose(glm::inverse(glm::mat3(m))); }
+// Normals turn by the inverse transpose of M, which is the cofactor matrix of M
+// divided by det M. The cofactor matrix needs no division, so it stays defined
+// when a scale of 0 flattens the object (a flattened sphere keeps normals along the
+// axis it was flattened on); the sign of det M keeps mirrored normals pointing out.
+inline glm::mat3 normal_matrix(const glm::mat4& m4) {
+  const glm::mat3 m(m4);
+  const glm::mat3 cofactor(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
+  return glm::determinant(m) < 0 ? -cofactor : cofactor;
+}
 
 }  // namespace easel

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -68,6 +69,9 @@ bool load_model(const uint8_t* data, size_t size, Mesh& out, LoadError& error) {
     return false;
   }
   normalize_normals(mesh);
+  if (long i = first_uv_out_of_range(mesh.uvs); i >= 0)
+    return fail(error, "vertex " + std::to_string(i / 2) + ": texture coordinate " + std::to_string(mesh.uvs[i]) +
+                           " is beyond +-1e6, where a float keeps no precision for texturing");
   out = std::move(mesh);
   return true;
 }

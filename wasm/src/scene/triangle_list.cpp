@@ -59,7 +59,7 @@ void tangents_from_uvs(const float* p, const float* n, const float* uv, const ui
     float du1 = uv[2 * b] - uv[2 * a], dv1 = uv[2 * b + 1] - uv[2 * a + 1];
     float du2 = uv[2 * c] - uv[2 * a], dv2 = uv[2 * c + 1] - uv[2 * a + 1];
     float det = du1 * dv2 - du2 * dv1;
-    if (std::fabs(det) < 1e-20f) continue;
+    if (!(std::fabs(det) >= 1e-20f)) continue;  // no usable gradient (or not a number)
     glm::vec3 tangent = (e1 * dv2 - e2 * dv1) / det;
     for (uint32_t v : {a, b, c}) store3(out, v, load3(out, v) + tangent);
   }

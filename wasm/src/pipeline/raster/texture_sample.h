@@ -26,8 +26,11 @@ inline glm::vec3 unpack_rgb(uint32_t c) {
 // bits out of the mantissa; taking u - floor(u) first is exact (the fraction of a
 // float is representable), so no more precision is lost than the input already lost.
 inline float wrap_unit(float u, Wrap wrap) {
-  if (wrap == Wrap::Clamp) return glm::clamp(u, 0.0f, 1.0f);
-  return u - std::floor(u);  // in [0, 1]; can round up to exactly 1 for tiny negatives
+  // Repeat: in [0, 1], and can round up to exactly 1 for tiny negatives.
+  float r = wrap == Wrap::Clamp ? glm::clamp(u, 0.0f, 1.0f) : u - std::floor(u);
+  // A uv that overflowed to infinity interpolates to NaN: sample texel 0, never
+  // memory outside the texture.
+  return r >= 0.0f && r <= 1.0f ? r : 0.0f;
 }
 
 // A texel index back into [0, n): repeat wraps around, clamp sticks to the edge.
