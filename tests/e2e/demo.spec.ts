@@ -189,6 +189,70 @@ test('errors from window.easel say what was wrong', async ({ page }) => {
   expect(messages[2]).toContain('glossy');
 });
 
+test('material and lights from window.easel light the picture; bad ones are named at once', async ({ page, pageErrors }) => {
+  await start(page);
+  await page.evaluate(() => window.easel.load('sphere'));
+  // Red, lit by ambient only: the centre is the albedo times the ambient weight.
+  await page.evaluate(() =>
+    window.easel.set({ shading: 'flat', material: { albedo: [1, 0, 0], ambient: 1, diffuse: 0, specular: 0 }, lights: [] }),
+  );
+  const red = await picture(page);
+  expect(red.center).toEqual([255, 0, 0]);
+  // A white light from the eye's side adds diffuse light to the same red.
+  await page.evaluate(() =>
+    window.easel.set({
+      material: { albedo: [1, 0, 0], ambient: 0.2, diffuse: 0.8, specular: 0 },
+      lights: [{ kind: 'directional', direction: [0, 0.3, 1] }, { kind: 'point', position: [0, 5, 5], color: [0.2, 0.2, 0.2] }],
+    }),
+  );
+  const lit = await picture(page);
+  expect(lit.center[0]).toBeGreaterThan(100);
+  expect(lit.center[1]).toBe(0);
+  expect(lit.hash).not.toBe(red.hash);
+
+  const messages = await page.evaluate(() => {
+    const attempts: unknown[] = [
+      { lights: [{ kind: 'spot', position: [0, 0, 1] }] },
+      { lights: [{ kind: 'point', direction: [0, 0, 1] }] },
+      { material: { albedo: [1, 1] } },
+      { material: { gloss: 3 } },
+      { camera: { eye: [0, 0, 1], target: [0, 0, 0], zoom: 2 } },
+      { camera: { eye: [0, NaN, 1], target: [0, 0, 0] } },
+      { camera: { eye: [0, 0, 1], target: [0, 0, 0], near: 5, far: 1 } },
+      { texture: { filter: 'trilinear' } },
+      { sheen: true },
+    ];
+    return attempts.map((o) => {
+      try {
+        window.easel.set(o as never);
+        return 'no error';
+      } catch (error) {
+        return (error as Error).message;
+      }
+    });
+  });
+  expect(messages[0]).toMatch(/^set: lights\[0\]\.kind: 'spot' is not one of directional, point$/);
+  expect(messages[1]).toContain("lights[0]: unknown option 'direction'");
+  expect(messages[1]).toContain('kind, position, color');
+  expect(messages[2]).toContain('material.albedo: [1, 1]');
+  expect(messages[3]).toContain("'gloss'");
+  expect(messages[3]).toContain('albedo, ambient, diffuse, specular, shininess');
+  expect(messages[4]).toContain("'zoom'");
+  expect(messages[4]).toContain('fovY');
+  expect(messages[5]).toMatch(/camera\.eye: \[0, NaN, 1\] is not three finite numbers/);
+  expect(messages[6]).toContain('0 < near < far');
+  expect(messages[7]).toContain("texture.filter: 'trilinear' is not one of nearest, bilinear");
+  expect(messages[8]).toContain("unknown option 'sheen'");
+  expect(messages[8]).toContain('material, lights');
+
+  // A value of the right shape that the C API refuses: set() returns, the error
+  // box says why, and the picture stays as it was.
+  await page.evaluate(() => window.easel.set({ material: { albedo: [2, 0, 0] } }));
+  await expect(page.locator('#error')).toContainText('albedo must be three numbers from 0 to 1');
+  expect((await picture(page)).hash).toBe(lit.hash);
+  expect(pageErrors).toEqual([]);
+});
+
 test('each frame is presented once, and frames keep coming', async ({ page }) => {
   await start(page);
   const samples = await page.evaluate(async () => {

@@ -3,9 +3,8 @@
 // is given and says clearly what was wrong; the pipeline behind it trusts it.
 import type { Demo } from '../ui/demo';
 import { SHAPE_NAMES } from './models';
+import { checkOptions } from './options';
 import {
-  DEBUG_VIEWS,
-  SHADINGS,
   STAGES,
   type FramePath,
   type FrameStats,
@@ -114,8 +113,12 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
     },
 
     set(options) {
-      const { demo, info } = need();
-      checkOptions(options, info.variants.raster ?? []);
+      const { demo } = need();
+      try {
+        checkOptions(options);
+      } catch (error) {
+        throw new Error(`set: ${(error as Error).message}`);
+      }
       void demo.set(options).catch(() => {});
     },
 
@@ -169,75 +172,8 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
 }
 
 // ---- checks at the boundary ---------------------------------------------------
-
-const OPTION_KEYS = ['width', 'height', 'shading', 'raster', 'zbuffer', 'cull', 'camera', 'debug', 'background', 'texture'];
-const CAMERA_KEYS = ['eye', 'target', 'up', 'fovY', 'near', 'far', 'projection', 'orthoHeight'];
-
-function fail(message: string): never {
-  throw new Error(`set: ${message}`);
-}
-
-function oneOf(name: string, value: unknown, allowed: readonly string[]): void {
-  if (typeof value !== 'string' || !allowed.includes(value)) {
-    fail(`${name} must be one of ${allowed.join(', ')}; got ${JSON.stringify(value)}`);
-  }
-}
-
-function vec3(name: string, value: unknown): void {
-  if (!Array.isArray(value) || value.length !== 3 || !value.every((v) => typeof v === 'number' && Number.isFinite(v))) {
-    fail(`camera.${name} must be an array of 3 finite numbers; got ${JSON.stringify(value)}`);
-  }
-}
-
-export function checkOptions(options: SetOptions, rasters: string[]): void {
-  if (!options || typeof options !== 'object') fail('options must be an object');
-  for (const key of Object.keys(options)) {
-    if (!OPTION_KEYS.includes(key)) fail(`unknown option '${key}'; the options are: ${OPTION_KEYS.join(', ')}`);
-  }
-  for (const key of ['width', 'height'] as const) {
-    const v = options[key];
-    if (v !== undefined && (!Number.isInteger(v) || v < 1 || v > 4096)) fail(`${key} must be a whole number from 1 to 4096; got ${JSON.stringify(v)}`);
-  }
-  if (options.shading !== undefined) oneOf('shading', options.shading, SHADINGS);
-  if (options.raster !== undefined) oneOf('raster', options.raster, rasters);
-  if (options.debug !== undefined) oneOf('debug', options.debug, DEBUG_VIEWS);
-  for (const key of ['zbuffer', 'cull'] as const) {
-    if (options[key] !== undefined && typeof options[key] !== 'boolean') fail(`${key} must be true or false; got ${JSON.stringify(options[key])}`);
-  }
-  const bg = options.background;
-  if (bg !== undefined && !(Array.isArray(bg) && bg.length === 3 && bg.every((c) => Number.isInteger(c) && c >= 0 && c <= 255))) {
-    fail(`background must be [r, g, b], whole numbers from 0 to 255; got ${JSON.stringify(bg)}`);
-  }
-  const texture = options.texture;
-  if (texture !== undefined) {
-    if (!texture || typeof texture !== 'object') fail("texture must be an object: { filter?: 'nearest' | 'bilinear', wrap?: 'repeat' | 'clamp' }");
-    for (const key of Object.keys(texture)) if (key !== 'filter' && key !== 'wrap') fail(`unknown texture option '${key}'; the texture options are: filter, wrap`);
-    if (texture.filter !== undefined) oneOf('texture.filter', texture.filter, ['nearest', 'bilinear']);
-    if (texture.wrap !== undefined) oneOf('texture.wrap', texture.wrap, ['repeat', 'clamp']);
-  }
-  const camera = options.camera;
-  if (camera !== undefined) {
-    if (!camera || typeof camera !== 'object') fail('camera must be an object with eye and target');
-    for (const key of Object.keys(camera)) {
-      if (!CAMERA_KEYS.includes(key)) fail(`unknown camera option '${key}'; the camera options are: ${CAMERA_KEYS.join(', ')}`);
-    }
-    vec3('eye', camera.eye);
-    vec3('target', camera.target);
-    if (camera.up !== undefined) vec3('up', camera.up);
-    if (camera.fovY !== undefined && !(typeof camera.fovY === 'number' && camera.fovY > 0 && camera.fovY < 180)) {
-      fail(`camera.fovY must be a number of degrees between 0 and 180; got ${JSON.stringify(camera.fovY)}`);
-    }
-    for (const key of ['near', 'far'] as const) {
-      const v = camera[key];
-      if (v !== undefined && !(typeof v === 'number' && Number.isFinite(v) && v > 0)) fail(`camera.${key} must be a positive number; got ${JSON.stringify(v)}`);
-    }
-    if (camera.near !== undefined && camera.far !== undefined && !(camera.far > camera.near)) fail('camera.far must be greater than camera.near');
-    if (camera.projection !== undefined) oneOf('camera.projection', camera.projection, ['perspective', 'orthographic']);
-    if (camera.orthoHeight !== undefined && !(typeof camera.orthoHeight === 'number' && camera.orthoHeight > 0)) {
-      fail(`camera.orthoHeight must be a positive number; got ${JSON.stringify(camera.orthoHeight)}`);
-    }
-  }
-}
+// Options are checked by checkOptions (options.ts), the same check the render
+// thread makes; meshes here.
 
 /** Checks a mesh's types and array lengths; the C++ loader checks the indices. */
 export function checkMesh(mesh: MeshInput): MeshInput {
@@ -275,42 +211,45 @@ export function checkMesh(mesh: MeshInput): MeshInput {
 // Frames back to back: the render thread renders as soon as a buffer is free and
 // the main thread presents each frame as it arrives, so the time between two
 // presentations is the time per frame of the whole pipeline, presenting included.
+// The samples go into arrays made before the first frame: timing allocates nothing.
+const BENCH_ROWS = [...STAGES, 'present'] as const;
+
 function bench(demo: Demo, frames: number): Promise<BenchResult> {
   const { presenter, renderer } = demo;
   const warmup = 2; // frames rendered before the benchmark began
-  const periods: number[] = [];
-  const render: number[] = [];
-  const stageNames = [...STAGES, 'present'];
-  const stages: number[][] = stageNames.map(() => []);
+  const periods = new Float64Array(frames);
+  const render = new Float64Array(frames + 1);
+  const stages = BENCH_ROWS.map(() => new Float64Array(frames + 1));
+  let n = 0; // periods measured
+  let samples = 0; // frames sampled: one more than periods
   let previous = -1;
   let seen = 0;
 
   return new Promise<BenchResult>((resolve) => {
     const stop = presenter.onPresent((frame, presentMs, time) => {
       seen++;
-      if (seen > warmup) {
-        if (previous >= 0) periods.push(time - previous);
-        render.push(frame.frameMs);
-        STAGES.forEach((s, i) => stages[i].push(frame.ms[s]));
-        stages[STAGES.length].push(presentMs);
-      }
-      previous = seen > warmup ? time : -1;
-      if (periods.length >= frames) finish();
+      if (seen <= warmup) return;
+      if (previous >= 0) periods[n++] = time - previous;
+      previous = time;
+      render[samples] = frame.frameMs;
+      for (let s = 0; s < STAGES.length; s++) stages[s][samples] = frame.ms[s];
+      stages[STAGES.length][samples] = presentMs;
+      samples++;
+      if (n >= frames) finish();
     });
     const finish = () => {
       stop();
       presenter.immediate = false;
       renderer.run(demo.state.continuous);
-      const medianMs = quantile(periods, 0.5);
-      const result: BenchResult = {
+      const medianMs = quantile(periods, n, 0.5);
+      resolve({
         medianMs,
-        p95Ms: quantile(periods, 0.95),
+        p95Ms: quantile(periods, n, 0.95),
         fps: medianMs > 0 ? 1000 / medianMs : 0,
-        stages: Object.fromEntries(stageNames.map((name, i) => [name, quantile(stages[i], 0.5)])),
-        frames: periods.length,
-        renderMs: quantile(render, 0.5),
-      };
-      resolve(result);
+        stages: Object.fromEntries(BENCH_ROWS.map((name, i) => [name, quantile(stages[i], samples, 0.5)])),
+        frames: n,
+        renderMs: quantile(render, samples, 0.5),
+      });
     };
     presenter.immediate = true;
     presenter.flush();
@@ -318,8 +257,9 @@ function bench(demo: Demo, frames: number): Promise<BenchResult> {
   });
 }
 
-function quantile(values: number[], q: number): number {
-  if (!values.length) return 0;
-  const sorted = [...values].sort((a, b) => a - b);
-  return sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
+/** The q-quantile of the first `count` values. */
+function quantile(values: Float64Array, count: number, q: number): number {
+  if (!count) return 0;
+  const sorted = values.slice(0, count).sort();
+  return sorted[Math.min(count - 1, Math.floor(q * count))];
 }

@@ -3,62 +3,20 @@
 // of names. The C API checks every value it is given (house rule 4); this layer
 // turns names into numbers, strings into messages, and keeps no state of its own
 // beyond the module.
+//
+// The options of set(), their names and their check live in options.ts: one module
+// for both boundaries (window.easel on the page, this in the render thread).
+import { CORE_RASTERS, DEBUG_VIEWS, LIGHT_KINDS, PROJECTIONS, RASTERS, SHADINGS, TEXTURE_FILTERS, TEXTURE_WRAPS, checkOptions, oneOf } from './options';
+import type { CameraOptions, DebugView, Light, Material, Options } from './options';
+export { CORE_RASTERS, DEBUG_VIEWS, SHADINGS } from './options';
+export type { CameraOptions, DebugView, Light, Material, Options, Shading } from './options';
 
 export const STAGES = ['object', 'world', 'view', 'screen', 'raster'] as const;
 export type StageName = (typeof STAGES)[number];
 
-export const SHADINGS = ['wireframe', 'flat', 'gouraud', 'phong', 'textured', 'bump'] as const;
-export type Shading = (typeof SHADINGS)[number];
-
-/** Raster variants in C++, by their number in the C API. canvas2d lives in the page. */
-export const CORE_RASTERS = ['dda', 'halfspace'] as const;
-export const DEBUG_VIEWS = ['none', 'overdraw', 'depth', 'normals', 'triangles'] as const;
-export type DebugView = (typeof DEBUG_VIEWS)[number];
-
 export const STREAMS = ['position', 'normal', 'color', 'uv', 'tangent', 'depth'] as const;
 export const SHAPES = ['tetrahedron', 'cube', 'cylinder', 'cone', 'sphere', 'torus', 'teapot'] as const;
 export const TEXTURES = ['checker', 'bricks', 'noise'] as const;
-
-export interface CameraOptions {
-  eye: number[];
-  target: number[];
-  up?: number[];
-  fovY?: number;
-  near?: number;
-  far?: number;
-  projection?: 'perspective' | 'orthographic';
-  /** Orthographic only: the height seen. Without it, what fovY sees at the target. */
-  orthoHeight?: number;
-}
-
-export interface Options {
-  width?: number;
-  height?: number;
-  shading?: Shading;
-  raster?: string;
-  zbuffer?: boolean;
-  cull?: boolean;
-  camera?: CameraOptions;
-  debug?: DebugView;
-  texture?: { filter?: 'nearest' | 'bilinear'; wrap?: 'repeat' | 'clamp' };
-  /** The clear colour, r g b from 0 to 255. */
-  background?: number[];
-  material?: Material;
-  /** World-space lights (at most 4); they replace the current ones. */
-  lights?: Light[];
-}
-
-export interface Material {
-  albedo?: number[];
-  ambient?: number;
-  diffuse?: number;
-  specular?: number;
-  shininess?: number;
-}
-
-export type Light =
-  | { kind: 'directional'; direction: number[]; color?: number[] }
-  | { kind: 'point'; position: number[]; color?: number[] };
 
 export interface MeshInput {
   positions: Float32Array;
@@ -95,19 +53,6 @@ export interface ScreenOutput {
 
 // The Emscripten module: its exports are looked up by name.
 type Module = Record<string, any>;
-
-function oneOf<T extends readonly string[]>(what: string, value: string, names: T): number {
-  const i = names.indexOf(value);
-  if (i < 0) throw new Error(`${what}: '${value}' is not one of ${names.join(', ')}`);
-  return i;
-}
-
-function vec3(what: string, v: number[] | undefined, fallback: number[]): number[] {
-  const r = v ?? fallback;
-  if (!Array.isArray(r) || r.length !== 3 || !r.every((x) => typeof x === 'number'))
-    throw new Error(`${what} must be an array of three numbers`);
-  return r;
-}
 
 export class EaselCore {
   readonly module: Module;
@@ -227,19 +172,21 @@ export class EaselCore {
 
   // ---- Options --------------------------------------------------------------
 
-  /** Applies options; throws on the first bad value, naming it. */
+  /** Applies options; throws on the first bad one, naming it (names and shapes are
+   * checked here, values by the C API), before any is applied. */
   set(o: Options): void {
+    checkOptions(o);
     const m = this.module;
     if (o.width !== undefined || o.height !== undefined) this.check(m._easel_set_size(o.width ?? this.width, o.height ?? this.height));
-    if (o.shading !== undefined) this.check(m._easel_set_shading(oneOf('shading', o.shading, SHADINGS)));
+    if (o.shading !== undefined) this.check(m._easel_set_shading(SHADINGS.indexOf(o.shading)));
     if (o.raster !== undefined) {
-      if (o.raster !== 'canvas2d') this.check(m._easel_set_raster(oneOf('raster', o.raster, CORE_RASTERS)));
+      if (o.raster !== 'canvas2d') this.check(m._easel_set_raster(CORE_RASTERS.indexOf(o.raster as (typeof CORE_RASTERS)[number])));
       this.rasterName = o.raster;
     }
     if (o.zbuffer !== undefined) this.check(m._easel_set_zbuffer(o.zbuffer ? 1 : 0));
     if (o.cull !== undefined) this.check(m._easel_set_cull(o.cull ? 1 : 0));
     if (o.debug !== undefined) {
-      this.check(m._easel_set_debug(oneOf('debug', o.debug, DEBUG_VIEWS)));
+      this.check(m._easel_set_debug(DEBUG_VIEWS.indexOf(o.debug)));
       this.debugName = o.debug;
     }
     if (o.camera !== undefined) this.setCamera(o.camera);
@@ -247,13 +194,11 @@ export class EaselCore {
     if (o.lights !== undefined) this.setLights(o.lights);
     if (o.background !== undefined) {
       const [r, g, b] = o.background;
-      if (![r, g, b].every((c) => Number.isInteger(c) && c >= 0 && c <= 255))
-        throw new Error('background: three whole numbers from 0 to 255');
       this.check(m._easel_set_background((0xff000000 | (b << 16) | (g << 8) | r) >>> 0));
     }
     if (o.texture !== undefined) {
-      const filter = oneOf('texture filter', o.texture.filter ?? 'bilinear', ['nearest', 'bilinear'] as const);
-      const wrap = oneOf('texture wrap', o.texture.wrap ?? 'repeat', ['repeat', 'clamp'] as const);
+      const filter = TEXTURE_FILTERS.indexOf(o.texture.filter ?? 'bilinear');
+      const wrap = TEXTURE_WRAPS.indexOf(o.texture.wrap ?? 'repeat');
       this.check(m._easel_set_sampler(filter, wrap));
     }
   }
@@ -263,18 +208,17 @@ export class EaselCore {
   }
 
   private setMaterial(mat: Material): void {
-    const a = vec3('material albedo', mat.albedo, [0.8, 0.8, 0.8]);
-    const p = this.floats(a);
+    const p = this.floats(mat.albedo ?? [0.8, 0.8, 0.8]);
     this.check(this.module._easel_set_material(p, mat.ambient ?? 0.12, mat.diffuse ?? 0.85, mat.specular ?? 0.35, mat.shininess ?? 32));
   }
 
   private setLights(lights: Light[]): void {
-    if (!Array.isArray(lights)) throw new Error('lights: an array of lights');
-    const data = lights.flatMap((l, i) => {
-      const kind = oneOf(`lights[${i}].kind`, l?.kind, ['directional', 'point'] as const);
-      const v = kind === 0 ? (l as { direction: number[] }).direction : (l as { position: number[] }).position;
-      return [kind, ...vec3(`lights[${i}] ${kind ? 'position' : 'direction'}`, v, []), ...vec3(`lights[${i}].color`, l.color, [1, 1, 1])];
-    });
+    // Seven numbers a light: kind, direction or position, colour.
+    const data = lights.flatMap((l) => [
+      LIGHT_KINDS.indexOf(l.kind),
+      ...(l.kind === 'directional' ? l.direction : l.position),
+      ...(l.color ?? [1, 1, 1]),
+    ]);
     const p = this.module._malloc(Math.max(data.length, 1) * 4);
     try {
       new Float32Array(this.module.HEAPU8.buffer, p, data.length).set(data);
@@ -285,18 +229,15 @@ export class EaselCore {
   }
 
   private setCamera(c: CameraOptions): void {
-    const eye = vec3('camera: eye', c.eye, []);
-    const target = vec3('camera: target', c.target, []);
-    const up = vec3('camera: up', c.up, [0, 1, 0]);
-    const projection = oneOf('camera projection', c.projection ?? 'perspective', ['perspective', 'orthographic'] as const);
-    const p = this.floats([...eye, ...target, ...up]);
+    const projection = PROJECTIONS.indexOf(c.projection ?? 'perspective');
+    const p = this.floats([...c.eye, ...c.target, ...(c.up ?? [0, 1, 0])]);
     this.check(this.module._easel_set_camera(p, p + 12, p + 24, c.fovY ?? 45, c.orthoHeight ?? 0, c.near ?? 0, c.far ?? 0, projection));
   }
 
   /** Names of the variants of a stage. */
   static variants(stage: string): string[] {
     oneOf('stage', stage, STAGES);
-    return stage === 'raster' ? [...CORE_RASTERS, 'canvas2d'] : ['reference'];
+    return stage === 'raster' ? [...RASTERS] : ['reference'];
   }
 
   // ---- Frames ---------------------------------------------------------------

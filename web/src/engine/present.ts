@@ -2,8 +2,11 @@
 // frames on the canvas, each exactly once, on animation frames.
 //
 // Frames queue in the order they were rendered (at most two: the worker has two
-// buffers). Each animation frame presents the oldest one and gives its buffer back
-// at once, so the worker can render the next while this one is on screen.
+// buffers). Each animation frame presents the oldest one: its pixels are copied
+// into the one ImageData kept here, its buffer goes back to the worker at once (so
+// the worker can render the next frame meanwhile), and the copy is drawn. Both
+// paths present alike and allocate nothing per frame; they differ only in where
+// the pixels are read from (the worker's shared memory, or the transferred copy).
 // During a benchmark frames are presented as they arrive instead (see `immediate`).
 import type { FrameMessage, FramePath, Renderer } from './renderer';
 
@@ -24,12 +27,15 @@ export class Presenter {
   immediate = false;
 
   private readonly renderer: Renderer;
-  private readonly queue: FrameMessage[] = [];
+  // Frames waiting for an animation frame, oldest first: two slots, not a list
+  // (whose push allocates again once shift has emptied it).
+  private readonly queue: [FrameMessage | null, FrameMessage | null] = [null, null];
   private readonly listeners: PresentListener[] = [];
-  private waiters: Array<{ version: number; resolve: () => void }> = [];
+  private readonly waiters: Array<{ version: number; resolve: () => void }> = [];
 
-  // Shared path: the module's memory, a view of each colour buffer over it, and
-  // the one ImageData they are copied into (ImageData refuses shared views).
+  // The one ImageData frames are copied into (ImageData refuses shared views, and
+  // wrapping each transferred buffer would make a new one per frame). Shared path:
+  // the module's memory and a view of each colour buffer over it.
   private memory: SharedArrayBuffer | null = null;
   private readonly views: Array<Uint8ClampedArray | null> = [null, null];
   private image: ImageData | null = null;
@@ -60,7 +66,7 @@ export class Presenter {
 
   /** Presents whatever is queued now (used when a benchmark starts). */
   flush(): void {
-    while (this.queue.length) this.present(this.queue.shift()!);
+    for (let frame = this.dequeue(); frame; frame = this.dequeue()) this.present(frame);
   }
 
   private arrive(frame: FrameMessage): void {
@@ -70,14 +76,26 @@ export class Presenter {
     }
     this.renderedFrames = frame.frame;
     if (this.immediate) this.present(frame);
-    else this.queue.push(frame);
+    else this.enqueue(frame);
   }
 
   private tick = (): void => {
     requestAnimationFrame(this.tick);
-    const frame = this.queue.shift();
+    const frame = this.dequeue();
     if (frame) this.present(frame);
   };
+
+  private enqueue(frame: FrameMessage): void {
+    if (this.queue[1]) this.present(this.dequeue()!); // never expected: the worker has two buffers
+    this.queue[this.queue[0] ? 1 : 0] = frame;
+  }
+
+  private dequeue(): FrameMessage | null {
+    const frame = this.queue[0];
+    this.queue[0] = this.queue[1];
+    this.queue[1] = null;
+    return frame;
+  }
 
   private present(frame: FrameMessage): void {
     const start = performance.now();
@@ -86,30 +104,28 @@ export class Presenter {
       this.canvas.width = width;
       this.canvas.height = height;
     }
-    if (frame.buffer) {
-      // Transfer path: the buffer is ours until we send it back; wrap it, draw it.
-      this.context.putImageData(new ImageData(new Uint8ClampedArray(frame.buffer), width, height), 0, 0);
-      this.renderer.release(frame);
-    } else {
-      // Shared path: copy out of the worker's memory, release, then draw.
-      const image = this.imageFor(width, height);
-      image.data.set(this.viewFor(frame));
-      this.renderer.release(frame);
-      this.context.putImageData(image, 0, 0);
-    }
+    const image = this.imageFor(width, height);
+    image.data.set(frame.pixels ?? this.viewFor(frame));
+    this.renderer.release(frame);
+    this.context.putImageData(image, 0, 0);
     const presentMs = performance.now() - start;
     this.lastPresentMs = presentMs;
     this.presentedFrames++;
     this.last = frame;
     // Backwards, so a listener may remove itself.
     for (let i = this.listeners.length - 1; i >= 0; i--) this.listeners[i](frame, presentMs, start);
-    if (this.waiters.length) {
-      const ready = this.waiters.filter((w) => w.version <= frame.version);
-      if (ready.length) {
-        this.waiters = this.waiters.filter((w) => w.version > frame.version);
-        for (const w of ready) w.resolve();
-      }
+    if (this.waiters.length) this.resolveWaiters(frame.version);
+  }
+
+  /** Resolves the waiters for `version` or earlier, keeping the others in order. */
+  private resolveWaiters(version: number): void {
+    let kept = 0;
+    for (let i = 0; i < this.waiters.length; i++) {
+      const w = this.waiters[i];
+      if (w.version <= version) w.resolve();
+      else this.waiters[kept++] = w;
     }
+    this.waiters.length = kept;
   }
 
   private imageFor(width: number, height: number): ImageData {

@@ -6,12 +6,14 @@
 // worker. Every request carries an id and is answered by one `reply`; frames arrive
 // unasked as `frame` messages and go back, once drawn, as `release`.
 
-import type { MeshInput, Options, StageName, Stats } from './core';
+import type { MeshInput, Options, Stats } from './core';
 import type { ModelEntry } from './models';
 
-// One set of names for both halves: the core's.
-export { STAGES, SHADINGS, DEBUG_VIEWS } from './core';
-export type { StageName, Shading, DebugView, CameraOptions, MeshInput } from './core';
+// One set of names for both halves: the core's, and the options'.
+export { STAGES } from './core';
+export { SHADINGS, DEBUG_VIEWS, RASTERS } from './options';
+export type { StageName, MeshInput } from './core';
+export type { Shading, DebugView, CameraOptions } from './options';
 
 /** What window.easel.set() takes: the core's options. */
 export type SetOptions = Options;
@@ -51,13 +53,21 @@ export interface FrameMessage {
   target: 0 | 1; // shared path: the colour buffer that holds the frame
   memory: SharedArrayBuffer | null; // shared path: sent again whenever memory grew
   offset: number; // shared path: byte offset of the colour buffer
-  buffer: ArrayBuffer | null; // transfer path: the frame's pixels, transferred
-  ms: Record<StageName, number>;
+  pixels: Uint8ClampedArray | null; // transfer path: the frame's pixels, transferred
+  ms: Float64Array; // milliseconds per stage, in STAGES order
   frameMs: number; // the whole frame on the render thread
   stats: FrameStats;
 }
 
 // ---- main -> worker ---------------------------------------------------------
+/** A presented frame's buffer going back: shared, the colour buffer it was in;
+ * transfer, its pixels (transferred back, to be rendered into again). */
+export interface ReleaseMessage {
+  type: 'release';
+  target: 0 | 1;
+  pixels: Uint8ClampedArray | null;
+}
+
 export type WorkerCall =
   | { method: 'load'; args: [name: string] }
   | { method: 'loadBytes'; args: [bytes: Uint8Array, label: string] }
@@ -68,7 +78,7 @@ export type WorkerCall =
 export type ToWorker =
   | { type: 'init'; id: number; wasmBase: string; pageBase: string; shared: boolean }
   | ({ type: 'call'; id: number; version: number } & WorkerCall)
-  | { type: 'release'; target: 0 | 1; buffer: ArrayBuffer | null }
+  | ReleaseMessage
   | { type: 'run'; continuous: boolean };
 
 // ---- worker -> main ---------------------------------------------------------
@@ -97,6 +107,9 @@ export class Renderer {
 
   private nextId = 1;
   private pending = new Map<number, Pending>();
+  // A frame goes back every frame: one message and one transfer list, refilled.
+  private readonly releaseMessage: ReleaseMessage = { type: 'release', target: 0, pixels: null };
+  private readonly releaseTransfer: Transferable[] = [];
 
   constructor() {
     this.worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: 'render' });
@@ -140,10 +153,20 @@ export class Renderer {
     return this.call({ method: 'overdraw', args: [] }, false);
   }
 
-  /** Gives a presented frame's buffer back to the render thread. */
+  /** Gives a presented frame's buffer back to the render thread. Transfer path: the
+   * pixels go with it, and the frame no longer has them. */
   release(frame: FrameMessage): void {
-    if (frame.buffer) this.worker.postMessage({ type: 'release', target: frame.target, buffer: frame.buffer }, [frame.buffer]);
-    else this.post({ type: 'release', target: frame.target, buffer: null });
+    const m = this.releaseMessage;
+    m.target = frame.target;
+    m.pixels = frame.pixels;
+    if (frame.pixels) {
+      this.releaseTransfer[0] = frame.pixels.buffer;
+      this.worker.postMessage(m, this.releaseTransfer);
+      frame.pixels = null;
+    } else {
+      this.worker.postMessage(m);
+    }
+    m.pixels = null;
   }
 
   /** Continuous: render frame after frame (the frame rate is live). Otherwise the

@@ -101,7 +101,8 @@ export class Demo {
     return this.loaded(file.name, this.renderer.loadBytes(bytes, file.name));
   }
 
-  /** Options from window.easel (validated there) or from the panel. */
+  /** Options from window.easel (checked there, before they are sent) or from the
+   * panel; the render thread checks them again (engine/options.ts). */
   set(options: SetOptions): Promise<void> {
     const panel: Partial<PanelState> = {};
     if (options.shading !== undefined) panel.shading = this.state.shading = options.shading;

@@ -11,6 +11,7 @@ const DEG = Math.PI / 180;
 const MAX_ELEVATION = 89 * DEG;
 const HOME_AZIMUTH = 0;
 const HOME_ELEVATION = 15 * DEG;
+const FILL = 0.84; // how much of the view a fitted model's bounding box may take
 
 export class OrbitControls {
   target = [0, 0, 0];
@@ -40,15 +41,33 @@ export class OrbitControls {
     window.addEventListener('keydown', this.keyDown);
   }
 
-  /** Frames a bounding box: the target at its centre, far enough to see it whole. */
+  /** Frames a bounding box as seen from the home direction: the target at its
+   * centre, the eye as near as it can be with all eight corners inside FILL of the
+   * view, across and up. */
   fit(bounds: Bounds | undefined): void {
     const min = bounds?.min ?? [-1, -1, -1];
     const max = bounds?.max ?? [1, 1, 1];
     const center = [0, 1, 2].map((i) => 0.5 * (min[i] + max[i]));
-    const radius = 0.5 * Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) || 1;
-    // A sphere of radius r fills the view's height when the eye is r / sin(fov/2) away.
-    const distance = (radius / Math.sin(0.5 * this.fovY * DEG)) * 1.05;
-    this.home = { target: center, distance };
+    const box = this.element.getBoundingClientRect();
+    const aspect = box.width > 0 && box.height > 0 ? box.width / box.height : 1;
+    const tanY = FILL * Math.tan(0.5 * this.fovY * DEG);
+    const tanX = tanY * aspect;
+    // The home camera's axes: right, up, and back towards the eye.
+    const sa = Math.sin(HOME_AZIMUTH), ca = Math.cos(HOME_AZIMUTH);
+    const se = Math.sin(HOME_ELEVATION), ce = Math.cos(HOME_ELEVATION);
+    let distance = 0;
+    for (let i = 0; i < 8; i++) {
+      const px = (i & 1 ? max[0] : min[0]) - center[0];
+      const py = (i & 2 ? max[1] : min[1]) - center[1];
+      const pz = (i & 4 ? max[2] : min[2]) - center[2];
+      const x = px * ca - pz * sa;
+      const y = -px * se * sa + py * ce - pz * se * ca;
+      const z = px * ce * sa + py * se + pz * ce * ca;
+      // A corner at (x, y) in the view plane, z nearer the eye, is inside when
+      // |x| <= (distance - z) tanX and |y| <= (distance - z) tanY.
+      distance = Math.max(distance, z + Math.abs(x) / tanX, z + Math.abs(y) / tanY);
+    }
+    this.home = { target: center, distance: distance > 0 ? distance : 3 };
     this.reset();
   }
 
@@ -124,8 +143,10 @@ export class OrbitControls {
   private changed(): void {
     if (this.pending) return;
     this.pending = true;
-    requestAnimationFrame(() => this.flush());
+    requestAnimationFrame(this.flushOnFrame);
   }
+
+  private flushOnFrame = (): void => this.flush();
 
   private pointerDown = (e: PointerEvent): void => {
     if (this.drag) return;

@@ -15,13 +15,14 @@ export class StatsOverlay {
   private readonly fps: HTMLElement;
   private readonly frame: HTMLElement;
   private readonly triangles: HTMLElement;
-  private readonly values = new Map<string, HTMLElement>();
-  private readonly bars = new Map<string, HTMLElement>();
+  private readonly values: HTMLElement[] = [];
+  private readonly bars: HTMLElement[] = [];
 
   // Rings of samples, one slot per presented frame.
   private readonly times = new Float64Array(RING);
   private readonly frameMs = new Float64Array(RING);
   private readonly stageMs = ROWS.map(() => new Float64Array(RING));
+  private readonly means = new Float64Array(ROWS.length);
   private count = 0;
   private last: FrameMessage | null = null;
 
@@ -33,8 +34,8 @@ export class StatsOverlay {
     for (const row of ROWS) {
       const value = h('span', { class: 'ms' }, '');
       const bar = h('span', { class: `bar stage-${row}` });
-      this.values.set(row, value);
-      this.bars.set(row, bar);
+      this.values.push(value);
+      this.bars.push(bar);
       table.append(h('span', { class: 'name' }, row), h('span', { class: 'track' }, bar), value);
     }
     this.element = h(
@@ -52,7 +53,7 @@ export class StatsOverlay {
     const i = this.count % RING;
     this.times[i] = time;
     this.frameMs[i] = frame.frameMs;
-    for (let s = 0; s < STAGES.length; s++) this.stageMs[s][i] = frame.ms[STAGES[s]];
+    for (let s = 0; s < STAGES.length; s++) this.stageMs[s][i] = frame.ms[s];
     this.stageMs[STAGES.length][i] = presentMs;
     this.count++;
     this.last = frame;
@@ -71,16 +72,17 @@ export class StatsOverlay {
     const oldest = this.times[(this.count - n) % RING];
     const newest = this.times[(this.count - 1) % RING];
     const fps = n > 1 ? ((n - 1) * 1000) / Math.max(newest - oldest, 1e-3) : 0;
-    const means = this.stageMs.map((ring) => mean(ring, this.count, n));
+    let total = 0;
+    for (let r = 0; r < ROWS.length; r++) total += this.means[r] = mean(this.stageMs[r], this.count, n);
+    total = Math.max(total, 1e-6);
     const frameMs = mean(this.frameMs, this.count, n);
-    const total = Math.max(means.reduce((a, b) => a + b, 0), 1e-6);
 
     this.fps.textContent = n > 1 ? fps.toFixed(fps < 10 ? 1 : 0) : '–';
     this.frame.textContent = `${frameMs.toFixed(2)} ms / frame`;
-    ROWS.forEach((row, r) => {
-      this.values.get(row)!.textContent = means[r].toFixed(2);
-      this.bars.get(row)!.style.width = `${((100 * means[r]) / total).toFixed(1)}%`;
-    });
+    for (let r = 0; r < ROWS.length; r++) {
+      this.values[r].textContent = this.means[r].toFixed(2);
+      this.bars[r].style.width = `${((100 * this.means[r]) / total).toFixed(1)}%`;
+    }
     const stats = this.last?.stats;
     if (stats) {
       this.triangles.textContent = `${formatCount(stats.trianglesIn)} triangles in · ${formatCount(stats.trianglesDrawn)} drawn`;

@@ -1,0 +1,233 @@
+// The render thread's requests: what the main thread asks of the pipeline (load a
+// model, a mesh or a file; set options; read the overdraw counts), each answered
+// by one reply. Frames are the render loop's (render-loop.ts); this side changes
+// the scene they show, and tells the loop what changed and when.
+import { EaselCore } from './core';
+import { SHAPES, SHAPE_NAMES, decodeImage, fetchBytes, fetchModelIndex, type ModelEntry } from './models';
+import { messageOf, type RenderLoop, type WorkerScope } from './render-loop';
+import { STAGES, type InitInfo, type LoadResult, type MeshInput, type SetOptions, type ToWorker } from './renderer';
+
+// Canvas 2D paints one colour per triangle, so per-pixel modes (Phong, texture,
+// bump) are lit per vertex for it, as Gouraud, and averaged over each triangle.
+const PER_PIXEL = ['phong', 'textured', 'bump'];
+function coreShading(shading: string, raster: string): string {
+  return raster === 'canvas2d' && PER_PIXEL.includes(shading) ? 'gouraud' : shading;
+}
+
+export class Requests {
+  private core: EaselCore | null = null;
+  private readonly loop: RenderLoop;
+  private readonly scope: WorkerScope;
+  private pageBase = '';
+  private fileModels: ModelEntry[] = [];
+  private loadChain: Promise<unknown> = Promise.resolve(); // loads apply in call order
+
+  // What this side must know of the options it passes on to the core.
+  private zbuffer = true;
+  private modelTexture = false; // the loaded model brought its own texture
+  private madeTexture = ''; // the procedural texture set for models without one
+
+  constructor(loop: RenderLoop, scope: WorkerScope) {
+    this.loop = loop;
+    this.scope = scope;
+  }
+
+  handle(message: ToWorker): void {
+    switch (message.type) {
+      case 'init':
+        this.init(message.wasmBase, message.pageBase, message.shared).then(
+          (info) => {
+            this.reply(message.id, info);
+            this.loop.start(this.core!, info.path);
+          },
+          (error) => this.replyError(message.id, error),
+        );
+        return;
+      case 'release':
+        this.loop.release(message.target, message.pixels);
+        return;
+      case 'run':
+        this.loop.run(message.continuous);
+        return;
+      case 'call':
+        break;
+    }
+    if (!this.core) {
+      this.replyError(message.id, 'the pipeline is not loaded yet');
+      return;
+    }
+    const { id, version } = message;
+    if (message.method === 'overdraw') {
+      this.overdraw(id, version);
+      return;
+    }
+    this.loop.received(version);
+    if (message.method === 'set') {
+      try {
+        this.set(this.loop.deferSize(message.args[0], version));
+        this.reply(id, undefined);
+      } catch (error) {
+        this.replyError(id, error);
+      }
+      this.loop.changed();
+      return;
+    }
+    // Loads may fetch, so they finish later; they apply one after another in the
+    // order they were asked for, and until one is in, frames keep showing the
+    // previous model (tagged with the version before the load).
+    this.loop.begin(version);
+    const run =
+      message.method === 'load'
+        ? ((name) => () => this.load(name))(message.args[0])
+        : message.method === 'loadBytes'
+          ? ((bytes, label) => async () => this.loadBytes(bytes, label))(message.args[0], message.args[1])
+          : ((mesh) => async () => this.loadMesh(mesh))(message.args[0]);
+    const done = this.loadChain.then(run);
+    this.loadChain = done.catch(() => {});
+    done
+      .then(
+        (result) => this.reply(id, result),
+        (error) => this.replyError(id, error),
+      )
+      .finally(() => this.loop.finish(version));
+  }
+
+  private reply(id: number, value: unknown, transfer: Transferable[] = []): void {
+    this.scope.postMessage({ type: 'reply', id, ok: true, value }, transfer);
+  }
+
+  private replyError(id: number, error: unknown): void {
+    this.scope.postMessage({ type: 'reply', id, ok: false, error: messageOf(error) });
+  }
+
+  private async init(wasmBase: string, base: string, shared: boolean): Promise<InitInfo> {
+    this.pageBase = base;
+    const [core, models] = await Promise.all([EaselCore.create(wasmBase, shared), fetchModelIndex(base)]);
+    this.core = core;
+    const path = shared && typeof SharedArrayBuffer !== 'undefined' && core.memory instanceof SharedArrayBuffer ? 'shared' : 'transfer';
+    this.fileModels = models.filter((m) => !(m.name in SHAPES));
+    // Count each shape's triangles once, so the model picker can show them.
+    const shapes: Record<string, number> = {};
+    for (const name of SHAPE_NAMES) {
+      try {
+        shapes[name] = core.loadShape(name, SHAPES[name] || undefined).triangles;
+      } catch {
+        shapes[name] = 0;
+      }
+    }
+    const variants: Record<string, string[]> = {};
+    for (const stage of STAGES) variants[stage] = EaselCore.variants(stage);
+    return { path, width: core.width, height: core.height, variants, shapes, models: this.fileModels };
+  }
+
+  // ---- models -----------------------------------------------------------------
+
+  private async load(name: string): Promise<LoadResult> {
+    const core = this.core!;
+    if (name in SHAPES) {
+      const result = core.loadShape(name, SHAPES[name] || undefined);
+      this.modelTexture = false;
+      this.refreshTexture();
+      return this.withBounds(result);
+    }
+    const entry = this.fileModels.find((m) => m.name === name);
+    if (!entry) {
+      const names = [...SHAPE_NAMES, ...this.fileModels.map((m) => m.name)];
+      throw new Error(`unknown model '${name}'; the models are: ${names.join(', ')}`);
+    }
+    const url = new URL(entry.url, this.pageBase);
+    // Fetch and decode everything first, so a failure leaves the scene as it was.
+    const [bytes, texture] = await Promise.all([
+      fetchBytes(url),
+      entry.texture ? decodeImage(new URL(entry.texture, this.pageBase)) : Promise.resolve(null),
+    ]);
+    const result = withContext(name, () => core.loadModel(bytes));
+    if (texture) {
+      core.setTexture(texture.rgba, texture.width, texture.height);
+      this.modelTexture = true;
+      this.madeTexture = '';
+    } else {
+      this.modelTexture = false;
+      this.refreshTexture();
+    }
+    return this.withBounds(result);
+  }
+
+  private loadBytes(bytes: Uint8Array, label: string): LoadResult {
+    const result = withContext(label, () => this.core!.loadModel(bytes));
+    this.modelTexture = false;
+    this.refreshTexture();
+    return this.withBounds(result);
+  }
+
+  private loadMesh(mesh: MeshInput): LoadResult {
+    const result = withContext('loadMesh', () => this.core!.loadMesh(mesh));
+    this.modelTexture = false;
+    this.refreshTexture();
+    return this.withBounds(result);
+  }
+
+  /** The load's counts, and the scene's bounds for fitting the camera. */
+  private withBounds(result: { vertices: number; triangles: number }): LoadResult {
+    const b = this.core!.bounds();
+    return { ...result, bounds: { min: b.slice(0, 3), max: b.slice(3, 6) } };
+  }
+
+  // Models without a texture of their own get a procedural one: a checker board to
+  // show texture coordinates, bricks (whose height map has crisp mortar) for bump.
+  private refreshTexture(): void {
+    if (this.modelTexture) return;
+    const wanted = this.loop.look.shading === 'bump' ? 'bricks' : 'checker';
+    if (wanted === this.madeTexture) return;
+    this.core!.makeTexture(wanted);
+    this.madeTexture = wanted;
+  }
+
+  // ---- options ----------------------------------------------------------------
+
+  private set(options: SetOptions): void {
+    const look = this.loop.look;
+    const next: SetOptions = { ...options };
+    const raster = options.raster ?? look.raster;
+    const zbuffer = options.zbuffer ?? this.zbuffer;
+    const shading = options.shading ?? look.shading;
+    // Canvas 2D has no depth test: it relies on the view stage's back-to-front sort,
+    // which the core does when the z-buffer is off.
+    if (raster === 'canvas2d') next.zbuffer = false;
+    else if (look.raster === 'canvas2d' || options.zbuffer !== undefined) next.zbuffer = zbuffer;
+    const effective = coreShading(shading, raster);
+    if (options.shading !== undefined || effective !== coreShading(look.shading, look.raster)) next.shading = effective as SetOptions['shading'];
+    this.core!.set(next);
+    look.raster = raster;
+    this.zbuffer = zbuffer;
+    if (options.background) {
+      const [r, g, b] = options.background;
+      look.background = (0xff000000 | (b << 16) | (g << 8) | r) >>> 0;
+    }
+    if (options.shading) {
+      look.shading = options.shading;
+      this.refreshTexture();
+    }
+  }
+
+  private overdraw(id: number, version: number): void {
+    this.loop.whenRendered(version, (failure) => {
+      try {
+        if (failure) throw new Error(failure);
+        const result = this.core!.overdraw(); // a copy: ours to transfer
+        this.reply(id, result, [result.counts.buffer]);
+      } catch (error) {
+        this.replyError(id, error);
+      }
+    });
+  }
+}
+
+function withContext<T>(label: string, fn: () => T): T {
+  try {
+    return fn();
+  } catch (error) {
+    const message = messageOf(error);
+    throw new Error(message.startsWith(`${label}:`) ? message : `${label}: ${message}`);
+  }
+}
