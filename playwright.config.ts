@@ -41,7 +41,7 @@ export default defineConfig({
   },
   webServer: [
     {
-      command: `node node_modules/vite/bin/vite.js --host 127.0.0.1 --port ${devPort} --strictPort`,
+      command: `node node_modules/vite/bin/vite.js --host 127.0.0.1 --port ${devPort} --strictPort --bypass-lock`,
       url: `${devURL}/@vite/client`, // answers whatever the page is
       reuseExistingServer: !ci,
       timeout: 120_000,
