@@ -25,6 +25,13 @@ using Stream = std::vector<T>;
 
 struct TriangleList;
 
+// A copy of `from` when a stage needs it, kept in `to`'s capacity; freed otherwise.
+template <class T>
+void copy_stream(Stream<T>& to, const Stream<T>& from, bool needed) {
+  if (needed && !from.empty()) to.assign(from.begin(), from.end());
+  else Stream<T>().swap(to);
+}
+
 // Sizes a stream to n entries when a stage needs it, keeping its capacity; frees it
 // when none does, so the heap holds only the streams the scene needs.
 template <class T>
@@ -42,8 +49,9 @@ struct Frame {
   const Options* options = nullptr;
   uint32_t streams = 0;                // StreamBit set the active stages need
 
-  // Vertex streams (3 floats per vertex unless noted). object writes them from the
-  // list, world and view transform them in place; screen appends clip vertices.
+  // Vertex streams (3 floats per vertex unless noted), filled from the list before
+  // the first stage; object, world and view transform them in place; screen
+  // appends clip vertices.
   Stream<float> position;  // object, then world, then view space
   Stream<float> normal;    // unit normals, same spaces     (kNormal)
   Stream<float> color;     // lit r g b per vertex           (kColor, Gouraud/textured)
@@ -61,7 +69,7 @@ struct Frame {
   Stream<float> screenInvW;   // 1/w_clip, for perspective-correct interpolation
   Stream<uint32_t> drawTris;  // 3 screen vertex numbers per triangle to raster, in order
   Stream<uint32_t> drawIds;   // the list triangle each drawn triangle came from
-  Stream<float> lines;        // wireframe: x0 y0 z0 x1 y1 z1 per segment, clipped to the viewport
+  Stream<float> lines;        // wireframe: x0 y0 z0 x1 y1 z1 per segment, clipped to the viewport (raster)
   Stream<float> clip;         // x y z w clip coordinates per screen vertex (screen stage)
 
   // Per-frame constants, set before the first stage (pipeline/camera.h).

@@ -1,4 +1,5 @@
-// Wireframe: triangle edges as line segments clipped to the viewport.
+// Wireframe: triangle edges as line segments clipped to the viewport, the line
+// set-up of the raster stage (so it follows whatever stage made the triangles).
 #pragma once
 #include "pipeline/frame.h"
 

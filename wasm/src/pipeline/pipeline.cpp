@@ -4,6 +4,7 @@
 
 #include "core/allocations.h"
 #include "pipeline/camera.h"
+#include "pipeline/lines.h"
 #include "pipeline/raster/raster.h"
 #include "pipeline/stages.h"
 
@@ -45,19 +46,23 @@ void Pipeline::fitCamera() {
   c.near = std::max(c.near, c.far * 1e-4f);
 }
 
-// Every vertex stream the stages need, sized to the list before any stage runs, so
-// that a stage replaced by the page's own code finds them ready.
-void Pipeline::sizeStreams(uint32_t streams) {
+// Every vertex stream the stages need, filled from the list before any stage runs
+// (object space; the object stage transforms them in place), so that a stage
+// replaced by the page's own code finds them ready and whole.
+void Pipeline::fillStreams(uint32_t streams) {
   const size_t V = list_.vertexCount();
   const Shading s = options.shading;
   Frame& f = frame_;
-  fit_stream(f.position, 3 * V, true);
-  fit_stream(f.normal, 3 * V, streams & kNormal);
-  fit_stream(f.tangent, 3 * V, streams & kTangent);
-  fit_stream(f.uv, 2 * V, streams & kUV);
-  // Flat shading lights faces: it needs vertex colours only when the model has them.
-  const bool perVertex = s == Shading::Gouraud || s == Shading::Textured || list_.hasColors();
-  fit_stream(f.color, 3 * V, (streams & kColor) && perVertex);
+  copy_stream(f.position, list_.positions, true);
+  copy_stream(f.normal, list_.normals, streams & kNormal);
+  copy_stream(f.tangent, list_.tangents, streams & kTangent);
+  copy_stream(f.uv, list_.uvs, streams & kUV);
+  // Model colours are the albedo that the view stage lights in place; without them
+  // only per-vertex lighting needs a colour stream (flat lights faces).
+  if (list_.hasColors()) copy_stream(f.color, list_.colors, streams & kColor);
+  else fit_stream(f.color, 3 * V, (streams & kColor) && (s == Shading::Gouraud || s == Shading::Textured));
+  fit_stream(f.faceColor, 3 * size_t(list_.triangleCount()), s == Shading::Flat);
+  if (s != Shading::Wireframe) Stream<float>().swap(f.lines);
 }
 
 void Pipeline::sizeTargets(uint32_t streams) {
@@ -83,7 +88,7 @@ void Pipeline::beginFrame(int target) {
   set_frame_constants(frame_);
   frame_.texture = scene.texture.empty() ? nullptr : &scene.texture;
   frame_.heightMap = scene.heightMap.empty() ? nullptr : scene.heightMap.data();
-  sizeStreams(streams);
+  fillStreams(streams);
   sizeTargets(streams);
   Framebuffer& t = frame_.target;
   t.color = color_[target].data();
@@ -103,7 +108,10 @@ void Pipeline::runStage(Stage stage) {
     case Stage::View: return stage_view(frame_);
     case Stage::Screen: return stage_screen(frame_);
     case Stage::Raster:
-      if (options.shading == Shading::Wireframe) raster_wire(frame_);
+      if (options.shading == Shading::Wireframe) {
+        edges_to_lines(frame_);
+        raster_wire(frame_);
+      }
       else if (options.raster == RasterVariant::DDA) raster_dda(frame_);
       else raster_halfspace(frame_);
       if (frame_.target.overdraw) resolve_overdraw(frame_);
@@ -113,7 +121,7 @@ void Pipeline::runStage(Stage stage) {
 
 void Pipeline::endFrame() {
   stats_.trianglesIn = frame_.trianglesIn;
-  stats_.trianglesDrawn = frame_.trianglesDrawn;
+  stats_.trianglesDrawn = uint32_t(frame_.drawIds.size());  // whoever ran the screen stage
   stats_.pixelsWritten = double(frame_.pixelsWritten);
   stats_.streams = frame_.streams;
   stats_.allocations = uint32_t(allocation_count() - allocationsAtBegin_);

@@ -36,7 +36,7 @@ class Pipeline {
   uint32_t neededStreams() const;
 
  private:
-  void sizeStreams(uint32_t streams);
+  void fillStreams(uint32_t streams);
   void sizeTargets(uint32_t streams);
   void fitCamera();
 

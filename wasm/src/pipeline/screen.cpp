@@ -10,7 +10,6 @@
 // overflow. Inside the guard band the raster stage's bounding box does the rest.
 #include <cmath>
 
-#include "pipeline/lines.h"
 #include "pipeline/raster/raster.h"
 #include "pipeline/stages.h"
 #include "scene/scene.h"
@@ -170,8 +169,6 @@ void stage_screen(Frame& f) {
   clip_triangles(f, guard);
   to_screen(f);
   f.trianglesDrawn = uint32_t(f.drawIds.size());
-  if (f.options->shading == Shading::Wireframe) edges_to_lines(f);
-  else f.lines.clear();
 }
 
 }  // namespace easel
