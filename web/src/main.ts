@@ -1,12 +1,15 @@
 // The demo page: start the render thread, then build the page around it.
 import './ui/style.css';
-import { installAutomation } from './engine/automation';
+import { installAutomation, registerPanel } from './engine/automation';
 import { Presenter } from './engine/present';
 import { Renderer } from './engine/renderer';
+import { studentHost } from './engine/student-host';
 import { Demo } from './ui/demo';
 
 async function start() {
   const root = document.getElementById('app')!;
+  // The code panel (CodeMirror, acorn) loads while the render thread starts.
+  const panelModule = import('./panel/panel');
   // Shared memory needs a cross-origin isolated page (COOP/COEP headers); a static
   // host without them gets the plain build, and frames travel by transfer.
   const shared = self.crossOriginIsolated === true && typeof SharedArrayBuffer !== 'undefined';
@@ -17,6 +20,12 @@ async function start() {
   const info = await renderer.init(new URL('wasm/', document.baseURI).href, document.baseURI, shared);
   presenter.path = info.path;
   const demo = new Demo(root, canvas, renderer, presenter, info);
+  // The student-code panel, beside the picture (below it on narrow screens).
+  const app = root.querySelector<HTMLElement>('.app')!;
+  const code = (await panelModule).mountPanel(app, studentHost(renderer, presenter));
+  app.prepend(code.element);
+  app.classList.add('with-code');
+  registerPanel(code);
   const names = info.models.map((m) => m.name);
   // The paper's bunny when this deployment has it. A failure shows in the error box.
   await demo

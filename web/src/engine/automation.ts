@@ -3,6 +3,8 @@
 // is given and says clearly what was wrong; the pipeline behind it trusts it.
 import type { Demo } from '../ui/demo';
 import { SHAPE_NAMES } from './models';
+import { studentAutomation, type EaselStudent } from './student-automation';
+import { studentHost } from './student-host';
 import { checkOptions } from './options';
 import {
   STAGES,
@@ -44,7 +46,11 @@ export interface Easel {
   stats(): EaselStats;
   /** Resolves once a frame showing every change made so far is on the canvas. */
   frame(): Promise<void>;
+  /** The code panel, driven without the keyboard (student-automation.ts). */
+  student: EaselStudent;
 }
+
+export { registerPanel, type EaselStudent, type StudentPanel } from './student-automation';
 
 declare global {
   interface Window {
@@ -166,7 +172,14 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
       await ready;
       await framePresented();
     },
+
+    student: studentAutomation(ready, () => {
+      const { demo } = need();
+      return studentHost(demo.renderer, demo.presenter);
+    }),
   };
+  // The host watches for runaway stages from the start, panel or no panel.
+  ready.then(() => studentHost(demo!.renderer, demo!.presenter)).catch(() => {});
   window.easel = easel;
   return easel;
 }

@@ -363,4 +363,95 @@ export class EaselCore {
   private withString<T>(s: string, fn: (ptr: number) => T): T {
     return this.withBytes(new TextEncoder().encode(s + '\0'), fn);
   }
+
+  // ---- Reference and error --------------------------------------------------
+  // The exact reference renderer (wasm/src/reference/) and the error of a frame
+  // against it. The reference draws the current scene and options into its own
+  // buffers; render it again after changing either.
+
+  /** Draws the reference picture of the current scene and options (slow: seconds on the bunny). */
+  referenceRender(): void {
+    this.check(this.module._easel_reference_render());
+  }
+
+  /** A copy of the reference's colour buffer (RGBA8). */
+  referencePixels(): Pixels {
+    const m = this.module, w = m._easel_reference_width(), h = m._easel_reference_height();
+    return { width: w, height: h, rgba: new Uint8ClampedArray(m.HEAPU8.buffer, m._easel_reference_color(), w * h * 4).slice() };
+  }
+
+  /** The reference's window depth per pixel, in double; 1 where nothing was drawn. */
+  referenceDepth(): Float64Array {
+    return new Float64Array(this.module.HEAPU8.buffer, this.module._easel_reference_depth(), this.referenceSize()).slice();
+  }
+
+  /** Triangles covering each pixel centre in the reference, with no depth test (as overdraw() counts). */
+  referenceCoverage(): Uint16Array {
+    return new Uint16Array(this.module.HEAPU8.buffer, this.module._easel_reference_coverage(), this.referenceSize()).slice();
+  }
+
+  /** The list triangle that won each pixel in the reference, 0xffffffff where none. */
+  referenceIds(): Uint32Array {
+    return new Uint32Array(this.module.HEAPU8.buffer, this.module._easel_reference_ids(), this.referenceSize()).slice();
+  }
+
+  /** The reference's snapped screen position of each vertex of the triangle list: x, y in
+   * pixels per vertex, NaN for vertices no drawn triangle uses. */
+  referenceScreenXY(): Float64Array {
+    const m = this.module, n = m._easel_reference_vertex_count();
+    return new Float64Array(m.HEAPU8.buffer, m._easel_reference_screen_xy(), 2 * n).slice();
+  }
+
+  /** What the reference computed at pixel (x, y): null where no triangle covers it. */
+  referenceProbe(x: number, y: number): { id: number; z: number; b: number[]; l: number[]; uv: number[] } | null {
+    const p = this.module._malloc(11 * 8);
+    try {
+      if (this.module._easel_reference_probe(x, y, p) !== 0) return null;
+      const v = Array.from(new Float64Array(this.module.HEAPU8.buffer, p, 11));
+      return { id: v[0], z: v[1], b: v.slice(2, 5), l: v.slice(5, 8), uv: v.slice(8, 10) };
+    } finally {
+      this.module._free(p);
+    }
+  }
+
+  /**
+   * The error of the frame in colour buffer `target` (drawn by the C++ stages with
+   * the current options) against the last reference picture. Draws the same frame
+   * in the debug view 'triangles' into the other colour buffer, to see which
+   * triangle won each pixel, then the frame again, so that depth(), overdraw() and
+   * stats() are the measured frame's afterwards.
+   */
+  error(target: 0 | 1 = 0): { coverage: number; maxDiff: number; meanDiff: number; psnr: number; depthOrder: number;
+                               winnerDiffers: number; coverageDiffers: number; pixels: number } {
+    return this.errorFigures((out) => this.module._easel_error(target, out));
+  }
+
+  /** The same figures for any picture of the reference's size, with the same frame in the
+   * 'triangles' view for the depth-order figures (without it they are -1). */
+  pictureError(rgba: Uint8ClampedArray | Uint8Array, ids?: Uint8ClampedArray | Uint8Array): ReturnType<EaselCore['error']> {
+    const bytes = this.referenceSize() * 4;
+    if (rgba.length !== bytes || (ids && ids.length !== bytes)) throw new Error(`pictureError: pictures must have ${bytes} bytes, the reference's size`);
+    const pictures = [rgba, ids].map((a) => (a ? this.copyIn(a) : 0));
+    try {
+      return this.errorFigures((out) => this.module._easel_picture_error(pictures[0], pictures[1], out));
+    } finally {
+      pictures.forEach((p) => p && this.module._free(p));
+    }
+  }
+
+  private referenceSize(): number {
+    return this.module._easel_reference_width() * this.module._easel_reference_height();
+  }
+
+  private errorFigures(run: (out: number) => number): ReturnType<EaselCore['error']> {
+    const p = this.module._malloc(8 * 8);
+    try {
+      this.check(run(p));
+      const [coverage, maxDiff, meanDiff, psnr, depthOrder, winnerDiffers, coverageDiffers, pixels] = Array.from(
+        new Float64Array(this.module.HEAPU8.buffer, p, 8));
+      return { coverage, maxDiff, meanDiff, psnr, depthOrder, winnerDiffers, coverageDiffers, pixels };
+    } finally {
+      this.module._free(p);
+    }
+  }
 }

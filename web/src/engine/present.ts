@@ -45,6 +45,7 @@ export class Presenter {
     this.context = canvas.getContext('2d', { alpha: false, willReadFrequently: true })!;
     this.renderer = renderer;
     renderer.onFrame = (frame) => this.arrive(frame);
+    renderer.onRestart(() => this.forget());
     requestAnimationFrame(this.tick);
   }
 
@@ -67,6 +68,14 @@ export class Presenter {
   /** Presents whatever is queued now (used when a benchmark starts). */
   flush(): void {
     for (let frame = this.dequeue(); frame; frame = this.dequeue()) this.present(frame);
+  }
+
+  /** The render thread was replaced: frames still queued are from the old one, and
+   * its memory is gone. The picture on the canvas stays until the next frame. */
+  private forget(): void {
+    this.queue[0] = this.queue[1] = null;
+    this.memory = null;
+    this.views[0] = this.views[1] = null;
   }
 
   private arrive(frame: FrameMessage): void {

@@ -10,6 +10,11 @@
 //   arrays that travel to the main thread and back by transfer.
 // Either way a buffer the main thread holds is never rendered into.
 //
+// Stage slots: each stage runs its reference, or a student's function
+// (stage-slots.ts). A student stage that throws or fails the contract check ends
+// its frame unfinished: that frame is not presented, the stage is on the reference
+// again, the main thread hears why, and the next frame follows at once.
+//
 // Versions: every change the main thread asks for carries a state version, and
 // each frame is tagged with the newest version whose changes are all applied, so
 // the main thread can wait for its change to show. A steady frame allocates
@@ -18,7 +23,10 @@
 // come back to be reused; views are made again only when a buffer moved.
 import type { EaselCore } from './core';
 import { Canvas2DRaster } from './canvas2d-raster';
-import { STAGES, type FrameMessage, type FramePath, type SetOptions } from './renderer';
+import { STAGES, type CompareReply, type FrameMessage, type FramePath, type SetOptions, type StageErrorMessage } from './protocol';
+import type { FrameLook, StageFailure, StageSlots } from './stage-slots';
+
+const RASTER = STAGES.indexOf('raster');
 
 export interface WorkerScope {
   postMessage(message: unknown, transfer?: Transferable[]): void;
@@ -32,6 +40,9 @@ export class RenderLoop {
   /** What the raster slot must know when it runs the Canvas 2D variant; kept by
    * the requests (requests.ts) as options change. Background: RGBA8 as stored. */
   readonly look = { raster: 'halfspace', shading: 'gouraud', background: 0xff2a2420 };
+  /** What a student stage's frame says of the options: the values the core uses. */
+  readonly frameLook: FrameLook = { shading: 'gouraud', zbuffer: true, cull: true };
+  readonly slots: StageSlots;
 
   private core: EaselCore | null = null;
   private path: FramePath = 'transfer';
@@ -74,16 +85,28 @@ export class RenderLoop {
     ms: new Float64Array(STAGES.length),
     frameMs: 0,
     stats: null!,
+    student: 0,
   };
+  // Compare views asked for, answered one frame pair each at the next free buffer.
+  private readonly compares: Array<(reply: CompareReply | Error) => void> = [];
 
   // Frames are started from a message-channel task rather than a timer: no
   // clamping, and requests that arrive meanwhile are handled between frames.
   private readonly channel = new MessageChannel();
   private scheduled = false;
 
-  constructor(scope: WorkerScope) {
+  constructor(scope: WorkerScope, slots: StageSlots) {
     this.scope = scope;
+    this.slots = slots;
     this.channel.port1.onmessage = this.tick;
+  }
+
+  /** One frame with the student stages and one with every stage on the reference. */
+  compare(): Promise<CompareReply> {
+    return new Promise((resolve, reject) => {
+      this.compares.push((reply) => (reply instanceof Error ? reject(reply) : resolve(reply)));
+      this.schedule();
+    });
   }
 
   /** Starts rendering with the pipeline, once it is loaded. */
@@ -169,13 +192,23 @@ export class RenderLoop {
     this.scheduled = false;
     if (!this.core) return;
     if (this.pendingSize && !this.applySize()) return;
+    if (this.compares.length) {
+      const target = this.freeTarget();
+      if (target === null) return; // a release will schedule the next frame
+      this.answerCompare(target);
+      this.schedule();
+      return;
+    }
     const version = this.appliedVersion();
     if (this.failed === version) return;
     if (!this.continuous && this.renderedVersion === version) return;
     const target = this.freeTarget();
     if (target === null) return; // a release will schedule the next frame
     try {
-      this.render(target, version);
+      if (!this.render(target, version)) {
+        this.schedule(); // the frame was given up: the next one runs on the reference
+        return;
+      }
     } catch (error) {
       this.failed = version;
       const message = `frame failed: ${messageOf(error)}`;
@@ -198,23 +231,65 @@ export class RenderLoop {
     return this.held[other] ? null : other;
   }
 
-  private render(target: 0 | 1, version: number): void {
+  /**
+   * Runs every stage of one frame into colour buffer `target`, each one call
+   * (house rule 3) and timed into the message's `ms`: a student's function where a
+   * slot has one (unless `reference`), the Canvas 2D raster when it is selected,
+   * else the C++ reference. A failed student stage ends the frame there: its
+   * failure is returned, and the frame is not to be shown.
+   */
+  private runFrame(target: 0 | 1, reference: boolean): StageFailure | null {
+    const c = this.core!;
+    const m = this.message;
+    const slots = this.slots;
+    c.beginFrame(target);
+    m.student = 0;
+    let last = -1; // the last stage that ran student code
+    let t = performance.now(); // each stage's time runs from the end of the one before
+    try {
+      for (let i = 0; i < STAGES.length; i++) {
+        if (!reference && slots.has(i)) {
+          m.student |= 1 << i;
+          last = i;
+          const failure = slots.run(c, i, this.frameLook);
+          if (failure) {
+            c.endFrame();
+            return failure;
+          }
+        } else if (i === RASTER && this.look.raster === 'canvas2d') this.canvas2d.draw(c, target, this.look.shading, this.look.background);
+        else c.runStage(STAGES[i]);
+        const now = performance.now();
+        m.ms[i] = now - t;
+        t = now;
+      }
+    } catch (error) {
+      // A reference stage failed. After a student stage with the contract check
+      // off it was most likely handed a broken frame: that is the student's stage
+      // failing, and it goes back to the reference like any other failure.
+      try {
+        c.endFrame();
+      } catch {
+        // the frame is over either way
+      }
+      if (last < 0 || slots.contract) throw error;
+      const stage = STAGES[last];
+      slots.clear(last);
+      return { stage, kind: 'contract', error: { message: `a later stage failed after your ${stage} stage, which ran with the contract check off: ${messageOf(error)}` } };
+    }
+    c.endFrame();
+    return null;
+  }
+
+  /** Renders and posts one frame; false when a student stage failed and it was given up. */
+  private render(target: 0 | 1, version: number): boolean {
     const c = this.core!;
     const m = this.message;
     const start = performance.now();
-    // Each stage is one call on the whole frame (house rule 3). The raster slot
-    // runs the Canvas 2D variant when it is selected.
-    c.beginFrame(target);
-    let t = performance.now(); // each stage's time runs from the end of the one before
-    for (let i = 0; i < STAGES.length; i++) {
-      const stage = STAGES[i];
-      if (stage === 'raster' && this.look.raster === 'canvas2d') this.canvas2d.draw(c, target, this.look.shading, this.look.background);
-      else c.runStage(stage);
-      const now = performance.now();
-      m.ms[i] = now - t;
-      t = now;
+    const failure = this.runFrame(target, false);
+    if (failure) {
+      this.reportFailure(failure);
+      return false;
     }
-    c.endFrame();
 
     this.renderedFrames++;
     this.renderedVersion = version;
@@ -251,6 +326,36 @@ export class RenderLoop {
     }
     m.pixels = null;
     this.answerAfterFrame();
+    return true;
+  }
+
+  private reportFailure(failure: StageFailure): void {
+    const message: StageErrorMessage = { type: 'stage-error', ...failure };
+    this.scope.postMessage(message);
+  }
+
+  /** The oldest compare asked for: a frame with the student stages, then one all
+   * reference, in the same buffer; neither is presented. */
+  private answerCompare(target: 0 | 1): void {
+    const answer = this.compares.shift()!;
+    const c = this.core!;
+    const times = (): Record<string, number> => Object.fromEntries(STAGES.map((s, i) => [s, this.message.ms[i]]));
+    try {
+      const failure = this.runFrame(target, false);
+      if (failure) {
+        this.reportFailure(failure);
+        const where = failure.error.line !== undefined ? ` (line ${failure.error.line})` : '';
+        answer(new Error(`your ${failure.stage} stage failed${where}: ${failure.error.message}`));
+        return;
+      }
+      const studentMask = this.message.student;
+      const student = c.colorView(target).slice();
+      const studentStages = times();
+      this.runFrame(target, true);
+      answer({ width: c.width, height: c.height, student, reference: c.colorView(target).slice(), studentStages, referenceStages: times(), studentMask });
+    } catch (error) {
+      answer(new Error(`compare failed: ${messageOf(error)}`));
+    }
   }
 
   /** Colour buffer `target`, viewed in place; the view is made again only when the

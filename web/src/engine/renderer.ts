@@ -2,169 +2,250 @@
 // worker that owns the WebAssembly pipeline, turns requests into promises, and hands
 // each finished frame to whoever presents it.
 //
-// The message protocol is defined here, once, and imported (as types only) by the
-// worker. Every request carries an id and is answered by one `reply`; frames arrive
-// unasked as `frame` messages and go back, once drawn, as `release`.
+// When a student's stage runs away, the render thread is replaced (restart): the
+// new one takes over the model, options and camera kept here, so the page never
+// has to say them again.
+//
+// The message protocol is in protocol.ts; everything in it is exported from here
+// too, so the page imports one module.
 
-import type { MeshInput, Options, Stats } from './core';
-import type { ModelEntry } from './models';
+import type { MeshInput, StageName } from './core';
+import type {
+  CompareReply,
+  FromWorker,
+  FrameMessage,
+  InitInfo,
+  LoadResult,
+  ModelSource,
+  OverdrawResult,
+  ReleaseMessage,
+  RestoreState,
+  SetCodeReply,
+  SetOptions,
+  StageErrorMessage,
+  ToWorker,
+  WorkerCall,
+} from './protocol';
+import { StageWatch } from './stage-watch';
 
-// One set of names for both halves: the core's, and the options'.
-export { STAGES } from './core';
-export { SHADINGS, DEBUG_VIEWS, RASTERS } from './options';
-export type { StageName, MeshInput } from './core';
-export type { Shading, DebugView, CameraOptions } from './options';
+export * from './protocol';
 
-/** What window.easel.set() takes: the core's options. */
-export type SetOptions = Options;
-export type FrameStats = Stats;
+type Pending = { resolve: (v: any) => void; reject: (e: Error) => void; method: string; sent: number };
 
-export interface Bounds {
-  min: number[];
-  max: number[];
-}
-
-export interface LoadResult {
-  vertices: number;
-  triangles: number;
-  bounds?: Bounds;
-}
-
-export type FramePath = 'shared' | 'transfer';
-
-export interface InitInfo {
-  path: FramePath;
-  width: number;
-  height: number;
-  variants: Record<string, string[]>;
-  /** Triangle counts of the generated shapes, by name. */
-  shapes: Record<string, number>;
-  /** The file models in models/index.json. */
-  models: ModelEntry[];
-}
-
-/** A finished frame, as the worker posts it. */
-export interface FrameMessage {
-  type: 'frame';
-  frame: number; // frames rendered so far, this one included
-  version: number; // the state version this frame shows (see Renderer.version)
-  width: number;
-  height: number;
-  target: 0 | 1; // shared path: the colour buffer that holds the frame
-  memory: SharedArrayBuffer | null; // shared path: sent again whenever memory grew
-  offset: number; // shared path: byte offset of the colour buffer
-  pixels: Uint8ClampedArray | null; // transfer path: the frame's pixels, transferred
-  ms: Float64Array; // milliseconds per stage, in STAGES order
-  frameMs: number; // the whole frame on the render thread
-  stats: FrameStats;
-}
-
-// ---- main -> worker ---------------------------------------------------------
-/** A presented frame's buffer going back: shared, the colour buffer it was in;
- * transfer, its pixels (transferred back, to be rendered into again). */
-export interface ReleaseMessage {
-  type: 'release';
-  target: 0 | 1;
-  pixels: Uint8ClampedArray | null;
-}
-
-export type WorkerCall =
-  | { method: 'load'; args: [name: string] }
-  | { method: 'loadBytes'; args: [bytes: Uint8Array, label: string] }
-  | { method: 'loadMesh'; args: [mesh: MeshInput] }
-  | { method: 'set'; args: [options: SetOptions] }
-  | { method: 'overdraw'; args: [] };
-
-export type ToWorker =
-  | { type: 'init'; id: number; wasmBase: string; pageBase: string; shared: boolean }
-  | ({ type: 'call'; id: number; version: number } & WorkerCall)
-  | ReleaseMessage
-  | { type: 'run'; continuous: boolean };
-
-// ---- worker -> main ---------------------------------------------------------
-export type FromWorker =
-  | { type: 'reply'; id: number; ok: true; value: unknown }
-  | { type: 'reply'; id: number; ok: false; error: string }
-  | { type: 'error'; message: string }
-  | FrameMessage;
-
-export interface OverdrawResult {
-  width: number;
-  height: number;
-  counts: Uint16Array;
-}
-
-type Pending = { resolve: (v: any) => void; reject: (e: Error) => void };
+const LOADS = ['load', 'loadBytes', 'loadMesh'];
 
 export class Renderer {
-  readonly worker: Worker;
   /** Bumped by every call that changes what a frame shows; frames carry the
    * version they were rendered at, so a caller can wait for its change to show. */
   version = 0;
   info: InitInfo | null = null;
   onFrame: (frame: FrameMessage) => void = () => {};
   onError: (message: string) => void = (message) => console.error(message);
+  /** A student stage failed in the render thread (student-host.ts listens). */
+  onStageError: (message: StageErrorMessage) => void = () => {};
 
+  // What the watchdog reads (watchdog.ts): when the last frame arrived, and how
+  // many frames the main thread holds (with two, the render thread cannot render).
+  lastFrameAt = 0;
+  lastFrameVersion = -1;
+  lastFrameStudent = 0;
+  held = 0;
+  /** The render thread's note of which stage runs student code (null: not shared). */
+  watch = new StageWatch(null);
+  /** Restarts so far. */
+  restarts = 0;
+
+  private workerNow: Worker;
+  private continuousNow = true;
   private nextId = 1;
   private pending = new Map<number, Pending>();
+  private readonly restartListeners: Array<() => void> = [];
   // A frame goes back every frame: one message and one transfer list, refilled.
   private readonly releaseMessage: ReleaseMessage = { type: 'release', target: 0, pixels: null };
   private readonly releaseTransfer: Transferable[] = [];
 
+  // What a restarted render thread needs to show the same picture: the options as
+  // sent so far (each key as last set), the model last loaded, and where to load from.
+  private readonly options: SetOptions = {};
+  private model: ModelSource | null = null;
+  private contract = true;
+  private bases: { wasmBase: string; pageBase: string; shared: boolean } | null = null;
+
+  // The standby render thread (prepareStandby), and the timer that retires it.
+  private standby: { worker: Worker; watch: StageWatch; model: ModelSource | null } | null = null;
+  private standbyTimer: ReturnType<typeof setTimeout> | undefined;
+
   constructor() {
-    this.worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: 'render' });
-    this.worker.onmessage = (event: MessageEvent<FromWorker>) => this.receive(event.data);
-    this.worker.onerror = (event) => {
-      const message = `render thread: ${event.message || 'failed to start'}`;
-      for (const p of this.pending.values()) p.reject(new Error(message));
-      this.pending.clear();
-      this.onError(message);
-    };
+    this.workerNow = this.spawn();
+    this.listen(this.workerNow);
+  }
+
+  get worker(): Worker {
+    return this.workerNow;
+  }
+
+  get continuous(): boolean {
+    return this.continuousNow;
   }
 
   /** Loads the WebAssembly module in the worker: the shared-memory build when the
    * page is cross-origin isolated, the plain one otherwise. */
   async init(wasmBase: string, pageBase: string, shared: boolean): Promise<InitInfo> {
-    const id = this.nextId++;
-    const done = this.expect<InitInfo>(id);
-    this.post({ type: 'init', id, wasmBase, pageBase, shared });
-    this.info = await done;
+    this.bases = { wasmBase, pageBase, shared };
+    this.info = await this.start(null);
     return this.info;
   }
 
   load(name: string): Promise<LoadResult> {
-    return this.call({ method: 'load', args: [name] }, true);
+    return this.remember(this.call({ method: 'load', args: [name] }, true), { kind: 'load', name });
   }
 
   loadBytes(bytes: Uint8Array, label: string): Promise<LoadResult> {
-    return this.call({ method: 'loadBytes', args: [bytes, label] }, true, [bytes.buffer as ArrayBuffer]);
+    // The bytes go to the worker by transfer; a copy stays here for a restart.
+    const kept = bytes.slice();
+    return this.remember(this.call({ method: 'loadBytes', args: [bytes, label] }, true, [bytes.buffer as ArrayBuffer]), {
+      kind: 'loadBytes',
+      bytes: kept,
+      label,
+    });
   }
 
   loadMesh(mesh: MeshInput): Promise<LoadResult> {
     // Copies, so the caller keeps its arrays (a transfer would detach them).
-    return this.call({ method: 'loadMesh', args: [mesh] }, true);
+    return this.remember(this.call({ method: 'loadMesh', args: [mesh] }, true), { kind: 'loadMesh', mesh });
   }
 
   set(options: SetOptions): Promise<void> {
-    return this.call({ method: 'set', args: [options] }, true);
+    // Kept for a restart as sent: the new thread applies each one on its own, so
+    // one it refuses does not keep the others from it.
+    for (const [key, value] of Object.entries(options)) if (value !== undefined) (this.options as Record<string, unknown>)[key] = value;
+    return this.call<void>({ method: 'set', args: [options] }, true);
   }
 
   overdraw(): Promise<OverdrawResult> {
     return this.call({ method: 'overdraw', args: [] }, false);
   }
 
+  // ---- student stages (the StageHost, student-host.ts, is the way in) ----------
+
+  setCode(stage: StageName, source: string, helpers: string): Promise<SetCodeReply> {
+    return this.call({ method: 'setCode', args: [stage, source, helpers] }, true);
+  }
+
+  useReference(stage: StageName): Promise<void> {
+    return this.call({ method: 'useReference', args: [stage] }, true);
+  }
+
+  setContract(on: boolean): Promise<void> {
+    this.contract = on;
+    return this.call({ method: 'setContract', args: [on] }, false);
+  }
+
+  compare(): Promise<CompareReply> {
+    return this.call({ method: 'compare', args: [] }, false);
+  }
+
+  /** Requests sent and not answered yet: their method and when they were sent. */
+  *pendingCalls(): Iterable<{ method: string; sent: number }> {
+    yield* this.pending.values();
+  }
+
+  /** A load is on its way: the render thread may be busy with it for a while. */
+  loading(): boolean {
+    for (const p of this.pending.values()) if (LOADS.includes(p.method)) return true;
+    return false;
+  }
+
+  /**
+   * Stops the render thread and starts a new one with the same model, options,
+   * camera and texture, every stage on the reference. Calls still waiting for an
+   * answer fail (options still on their way are in the state taken over). Resolves
+   * once the new thread has the state (its frames follow).
+   *
+   * The new thread is the standby when there is one (prepareStandby): it has the
+   * model loaded already and only starts rendering, so the picture is back about a
+   * frame later. Otherwise a new thread loads it all, which takes a few hundred ms.
+   */
+  async restart(): Promise<void> {
+    const old = this.workerNow;
+    old.onmessage = null;
+    old.onerror = null;
+    old.terminate();
+    this.restarts++;
+    const message = 'the render thread was restarted';
+    for (const p of this.pending.values()) {
+      if (p.method === 'set') p.resolve(undefined);
+      else p.reject(new Error(message));
+    }
+    this.pending.clear();
+    this.held = 0;
+    this.lastFrameAt = performance.now();
+    for (const listener of this.restartListeners) listener();
+    const standby = this.standby;
+    this.standby = null;
+    if (standby) {
+      this.workerNow = standby.worker;
+      this.listen(standby.worker);
+      this.watch = standby.watch;
+      this.post({ type: 'start', restore: this.restoreState() });
+      return;
+    }
+    this.workerNow = this.spawn();
+    this.listen(this.workerNow);
+    await this.start(this.restoreState());
+  }
+
+  /**
+   * Keeps a second render thread ready to take over (while student code runs): the
+   * module loaded, the model and options taken over, not rendering. Made again
+   * when the model changes. Its answers are not listened to until it takes over.
+   */
+  prepareStandby(): void {
+    clearTimeout(this.standbyTimer);
+    if (!this.bases || (this.standby && this.standby.model === this.model)) return;
+    this.standby?.worker.terminate();
+    const worker = this.spawn();
+    const buffer = StageWatch.buffer();
+    const standby = { worker, watch: new StageWatch(buffer), model: this.model };
+    worker.onerror = () => {
+      worker.terminate();
+      if (this.standby === standby) this.standby = null; // a restart makes a new thread instead
+    };
+    this.standby = standby;
+    worker.postMessage({ type: 'init', id: 0, ...this.bases, watch: buffer, restore: this.restoreState(), hold: true } satisfies ToWorker);
+  }
+
+  /** No standby needed any more (after `afterMs`, so that Stop and Run again keep it). */
+  dropStandby(afterMs = 0): void {
+    clearTimeout(this.standbyTimer);
+    this.standbyTimer = setTimeout(() => {
+      this.standby?.worker.terminate();
+      this.standby = null;
+    }, afterMs);
+  }
+
+  private restoreState(): RestoreState {
+    return { version: this.version, options: { ...this.options }, model: this.model, continuous: this.continuousNow, contract: this.contract };
+  }
+
+  /** Calls `listener` when the render thread is replaced, before the new one starts. */
+  onRestart(listener: () => void): void {
+    this.restartListeners.push(listener);
+  }
+
   /** Gives a presented frame's buffer back to the render thread. Transfer path: the
    * pixels go with it, and the frame no longer has them. */
   release(frame: FrameMessage): void {
+    this.held--;
     const m = this.releaseMessage;
     m.target = frame.target;
     m.pixels = frame.pixels;
     if (frame.pixels) {
       this.releaseTransfer[0] = frame.pixels.buffer;
-      this.worker.postMessage(m, this.releaseTransfer);
+      this.workerNow.postMessage(m, this.releaseTransfer);
       frame.pixels = null;
     } else {
-      this.worker.postMessage(m);
+      this.workerNow.postMessage(m);
     }
     m.pixels = null;
   }
@@ -172,28 +253,67 @@ export class Renderer {
   /** Continuous: render frame after frame (the frame rate is live). Otherwise the
    * worker renders only when something changed. */
   run(continuous: boolean): void {
+    this.continuousNow = continuous;
     this.post({ type: 'run', continuous });
+  }
+
+  private spawn(): Worker {
+    return new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: 'render' });
+  }
+
+  private listen(worker: Worker): void {
+    worker.onmessage = (event: MessageEvent<FromWorker>) => this.receive(event.data);
+    worker.onerror = (event) => {
+      const message = `render thread: ${event.message || 'failed to start'}`;
+      for (const p of this.pending.values()) p.reject(new Error(message));
+      this.pending.clear();
+      this.onError(message);
+    };
+  }
+
+  private start(restore: RestoreState | null): Promise<InitInfo> {
+    const id = this.nextId++;
+    const done = this.expect<InitInfo>(id, 'init');
+    const watch = StageWatch.buffer();
+    this.watch = new StageWatch(watch);
+    this.post({ type: 'init', id, ...this.bases!, watch, restore });
+    return done;
+  }
+
+  private remember(loading: Promise<LoadResult>, model: ModelSource): Promise<LoadResult> {
+    loading.then(
+      () => {
+        this.model = model;
+        if (this.standby) this.prepareStandby(); // the standby must have this model too
+      },
+      () => {},
+    );
+    return loading;
   }
 
   private call<T>(call: WorkerCall, changes: boolean, transfer: Transferable[] = []): Promise<T> {
     const id = this.nextId++;
     if (changes) this.version++;
-    const done = this.expect<T>(id);
-    this.worker.postMessage({ type: 'call', id, version: this.version, ...call }, transfer);
+    const done = this.expect<T>(id, call.method);
+    this.workerNow.postMessage({ type: 'call', id, version: this.version, ...call }, transfer);
     return done;
   }
 
-  private expect<T>(id: number): Promise<T> {
-    return new Promise<T>((resolve, reject) => this.pending.set(id, { resolve, reject }));
+  private expect<T>(id: number, method: string): Promise<T> {
+    return new Promise<T>((resolve, reject) => this.pending.set(id, { resolve, reject, method, sent: performance.now() }));
   }
 
   private post(message: ToWorker): void {
-    this.worker.postMessage(message);
+    this.workerNow.postMessage(message);
   }
 
   private receive(message: FromWorker): void {
     switch (message.type) {
       case 'frame':
+        this.held++;
+        this.lastFrameAt = performance.now();
+        this.lastFrameVersion = message.version;
+        this.lastFrameStudent = message.student;
         this.onFrame(message);
         break;
       case 'reply': {
@@ -204,6 +324,9 @@ export class Renderer {
         else p.reject(new Error(message.error));
         break;
       }
+      case 'stage-error':
+        this.onStageError(message);
+        break;
       case 'error':
         this.onError(message.message);
         break;

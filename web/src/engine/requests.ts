@@ -2,10 +2,14 @@
 // model, a mesh or a file; set options; read the overdraw counts), each answered
 // by one reply. Frames are the render loop's (render-loop.ts); this side changes
 // the scene they show, and tells the loop what changed and when.
+//
+// Student stages arrive here too: setCode compiles a stage's source in this
+// thread (never on the page's) and puts it in its slot; the loop runs it.
 import { EaselCore } from './core';
 import { SHAPES, SHAPE_NAMES, decodeImage, fetchBytes, fetchModelIndex, type ModelEntry } from './models';
+import { StageWatch } from './stage-watch';
 import { messageOf, type RenderLoop, type WorkerScope } from './render-loop';
-import { STAGES, type InitInfo, type LoadResult, type MeshInput, type SetOptions, type ToWorker } from './renderer';
+import { STAGES, type InitInfo, type LoadResult, type MeshInput, type RestoreState, type SetCodeReply, type SetOptions, type StageName, type ToWorker } from './protocol';
 
 // Canvas 2D paints one colour per triangle, so per-pixel modes (Phong, texture,
 // bump) are lit per vertex for it, as Gouraud, and averaged over each triangle.
@@ -21,6 +25,8 @@ export class Requests {
   private pageBase = '';
   private fileModels: ModelEntry[] = [];
   private loadChain: Promise<unknown> = Promise.resolve(); // loads apply in call order
+  private path: InitInfo['path'] | null = null;
+  private takeOver: RestoreState | null = null; // a standby told to start before it was ready
 
   // What this side must know of the options it passes on to the core.
   private zbuffer = true;
@@ -35,13 +41,21 @@ export class Requests {
   handle(message: ToWorker): void {
     switch (message.type) {
       case 'init':
-        this.init(message.wasmBase, message.pageBase, message.shared).then(
+        this.loop.slots.watch = new StageWatch(message.watch);
+        this.init(message.wasmBase, message.pageBase, message.shared, message.restore).then(
           (info) => {
             this.reply(message.id, info);
-            this.loop.start(this.core!, info.path);
+            this.path = info.path;
+            if (!message.hold) this.loop.start(this.core!, info.path);
+            else if (this.takeOver) this.start(this.takeOver);
           },
           (error) => this.replyError(message.id, error),
         );
+        return;
+      case 'start':
+        // A standby taking over: from now on this thread renders.
+        if (this.core && this.path) this.start(message.restore);
+        else this.takeOver = message.restore;
         return;
       case 'release':
         this.loop.release(message.target, message.pixels);
@@ -61,7 +75,33 @@ export class Requests {
       this.overdraw(id, version);
       return;
     }
+    if (message.method === 'compare') {
+      this.loop.compare().then(
+        (reply) => this.reply(id, reply, [reply.student.buffer, reply.reference.buffer]),
+        (error) => this.replyError(id, error),
+      );
+      return;
+    }
+    if (message.method === 'setContract') {
+      this.loop.slots.contract = message.args[0] === true;
+      this.reply(id, undefined);
+      return;
+    }
     this.loop.received(version);
+    if (message.method === 'useReference') {
+      const stage = stageIndex(message.args[0]);
+      if (stage < 0) this.replyError(id, `useReference: ${JSON.stringify(message.args[0])} is not a stage; the stages are: ${STAGES.join(', ')}`);
+      else {
+        this.loop.slots.clear(stage);
+        this.reply(id, undefined);
+      }
+      this.loop.changed();
+      return;
+    }
+    if (message.method === 'setCode') {
+      this.setCode(id, version, ...message.args);
+      return;
+    }
     if (message.method === 'set') {
       try {
         this.set(this.loop.deferSize(message.args[0], version));
@@ -100,12 +140,19 @@ export class Requests {
     this.scope.postMessage({ type: 'reply', id, ok: false, error: messageOf(error) });
   }
 
-  private async init(wasmBase: string, base: string, shared: boolean): Promise<InitInfo> {
+  private async init(wasmBase: string, base: string, shared: boolean, restore: RestoreState | null): Promise<InitInfo> {
     this.pageBase = base;
     const [core, models] = await Promise.all([EaselCore.create(wasmBase, shared), fetchModelIndex(base)]);
     this.core = core;
     const path = shared && typeof SharedArrayBuffer !== 'undefined' && core.memory instanceof SharedArrayBuffer ? 'shared' : 'transfer';
     this.fileModels = models.filter((m) => !(m.name in SHAPES));
+    const variants: Record<string, string[]> = {};
+    for (const stage of STAGES) variants[stage] = EaselCore.variants(stage);
+    if (restore) {
+      // A restart: the page knows the shapes already; what it needs is the picture back, fast.
+      await this.restore(restore);
+      return { path, width: core.width, height: core.height, variants, shapes: {}, models: this.fileModels };
+    }
     // Count each shape's triangles once, so the model picker can show them.
     const shapes: Record<string, number> = {};
     for (const name of SHAPE_NAMES) {
@@ -115,9 +162,67 @@ export class Requests {
         shapes[name] = 0;
       }
     }
-    const variants: Record<string, string[]> = {};
-    for (const stage of STAGES) variants[stage] = EaselCore.variants(stage);
     return { path, width: core.width, height: core.height, variants, shapes, models: this.fileModels };
+  }
+
+  /** Takes over the state of a render thread that was stopped: options (camera,
+   * texture settings and all), then the model, each stage on the reference. What
+   * fails here is reported, and the rest still applies. */
+  private async restore(state: RestoreState): Promise<void> {
+    this.restoreOptions(state);
+    const model = state.model;
+    try {
+      if (model?.kind === 'load') await this.load(model.name);
+      else if (model?.kind === 'loadBytes') this.loadBytes(model.bytes, model.label);
+      else if (model?.kind === 'loadMesh') this.loadMesh(model.mesh);
+    } catch (error) {
+      this.scope.postMessage({ type: 'error', message: `restart: model not restored: ${messageOf(error)}` });
+    }
+  }
+
+  private restoreOptions(state: RestoreState): void {
+    // One option at a time (the size as one), so one refused keeps none of the others out.
+    const { width, height, ...rest } = state.options;
+    const each: SetOptions[] = Object.entries(rest).map(([key, value]) => ({ [key]: value }));
+    if (width !== undefined || height !== undefined) each.unshift({ width, height });
+    for (const options of each) {
+      try {
+        this.set(options);
+      } catch (error) {
+        this.scope.postMessage({ type: 'error', message: `restart: option not restored: ${messageOf(error)}` });
+      }
+    }
+    this.loop.slots.contract = state.contract;
+    this.loop.received(state.version);
+    this.loop.run(state.continuous);
+  }
+
+  /** A standby starts rendering, with the options as they are now. */
+  private start(state: RestoreState): void {
+    this.takeOver = null;
+    this.restoreOptions(state);
+    this.loop.start(this.core!, this.path!);
+  }
+
+  // ---- student stages ---------------------------------------------------------
+
+  // Compiling takes a moment (the modules load asynchronously); until the stage is
+  // in its slot, frames are tagged with the version before, as during a load.
+  private setCode(id: number, version: number, stage: StageName, source: unknown, helpers: unknown): void {
+    const i = stageIndex(stage);
+    if (i < 0 || typeof source !== 'string' || typeof helpers !== 'string') {
+      this.replyError(id, i < 0 ? `setCode: ${JSON.stringify(stage)} is not a stage; the stages are: ${STAGES.join(', ')}` : 'setCode: the source and the helpers must be strings');
+      this.loop.changed();
+      return;
+    }
+    this.loop.begin(version);
+    this.loop.slots
+      .load(i, source, helpers)
+      .then(
+        (result: SetCodeReply) => this.reply(id, result),
+        (error) => this.reply(id, { ok: false, error: { message: messageOf(error) } } satisfies SetCodeReply),
+      )
+      .finally(() => this.loop.finish(version));
   }
 
   // ---- models -----------------------------------------------------------------
@@ -200,6 +305,10 @@ export class Requests {
     this.core!.set(next);
     look.raster = raster;
     this.zbuffer = zbuffer;
+    const frame = this.loop.frameLook;
+    if (next.shading !== undefined) frame.shading = next.shading;
+    if (next.zbuffer !== undefined) frame.zbuffer = next.zbuffer;
+    if (next.cull !== undefined) frame.cull = next.cull;
     if (options.background) {
       const [r, g, b] = options.background;
       look.background = (0xff000000 | (b << 16) | (g << 8) | r) >>> 0;
@@ -221,6 +330,10 @@ export class Requests {
       }
     });
   }
+}
+
+function stageIndex(stage: unknown): number {
+  return typeof stage === 'string' ? (STAGES as readonly string[]).indexOf(stage) : -1;
 }
 
 function withContext<T>(label: string, fn: () => T): T {

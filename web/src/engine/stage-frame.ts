@@ -17,6 +17,8 @@ const S = {
   listPosition: 12, listNormal: 13, listIndex: 14,
 } as const;
 type StreamName = keyof typeof S;
+// Listed once: refresh() runs before every student stage, and must not make a new list each time.
+const STREAM_NAMES = Object.keys(S) as StreamName[];
 
 type View = Float32Array | Uint32Array | Int32Array;
 const KIND: Record<StreamName, 'f32' | 'u32' | 'i32'> = {
@@ -131,7 +133,7 @@ export class StageFrame {
     this.pixelFault = null;
     const moved = this.m.HEAPU8.buffer !== this.memory;
     this.memory = this.m.HEAPU8.buffer;
-    for (const name of Object.keys(S) as StreamName[]) this.take(name, moved);
+    for (const name of STREAM_NAMES) this.take(name, moved);
     this.takeFramebuffer(moved);
     if (moved || this.viewMatrix.length === 0) {
       this.scratchView = this.f32(this.scratch, 16);
@@ -248,7 +250,7 @@ export class StageFrame {
       this.scratchView = this.f32(this.scratch, 16);
       this.viewMatrix = this.f32(this.m._easel_frame_matrix(0), 16);
       this.projMatrix = this.f32(this.m._easel_frame_matrix(1), 16);
-      for (const s of Object.keys(S) as StreamName[]) this.take(s, true);
+      for (const s of STREAM_NAMES) this.take(s, true);
       this.takeFramebuffer(true);
       this.readObjects(true);
     } else {

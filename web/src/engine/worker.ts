@@ -3,11 +3,13 @@
 // - the render loop (render-loop.ts): when to render, the stages of a frame, and
 //   handing finished frames to the main thread, double-buffered;
 // - the requests (requests.ts): loading models, setting options, reading results,
-//   each answered by one reply.
+//   each answered by one reply, and the student's stages (compiled here, run by
+//   the loop in their slots: stage-slots.ts).
 import { RenderLoop, type WorkerScope } from './render-loop';
 import { Requests } from './requests';
-import type { ToWorker } from './renderer';
+import type { ToWorker } from './protocol';
+import { StageSlots } from './stage-slots';
 
 const scope = self as unknown as WorkerScope & { onmessage: ((event: MessageEvent<ToWorker>) => void) | null };
-const requests = new Requests(new RenderLoop(scope), scope);
+const requests = new Requests(new RenderLoop(scope, new StageSlots()), scope);
 scope.onmessage = (event) => requests.handle(event.data);

@@ -1,0 +1,154 @@
+// The messages between the page's main thread and the render thread (DESIGN.md,
+// Threads), defined once: the main thread's Renderer (renderer.ts) sends them, the
+// worker (requests.ts, render-loop.ts) answers. Every request carries an id and is
+// answered by one `reply`; frames arrive unasked as `frame` messages and go back,
+// once drawn, as `release`.
+import type { MeshInput, Options, StageName, Stats } from './core';
+import type { ModelEntry } from './models';
+import type { LocatedError } from './student-code';
+
+// One set of names for both halves: the core's, and the options'.
+export { STAGES } from './core';
+export { SHADINGS, DEBUG_VIEWS, RASTERS } from './options';
+export type { StageName, MeshInput } from './core';
+export type { Shading, DebugView, CameraOptions } from './options';
+
+/** What window.easel.set() takes: the core's options. */
+export type SetOptions = Options;
+export type FrameStats = Stats;
+
+export interface Bounds {
+  min: number[];
+  max: number[];
+}
+
+export interface LoadResult {
+  vertices: number;
+  triangles: number;
+  bounds?: Bounds;
+}
+
+export type FramePath = 'shared' | 'transfer';
+
+export interface InitInfo {
+  path: FramePath;
+  width: number;
+  height: number;
+  variants: Record<string, string[]>;
+  /** Triangle counts of the generated shapes, by name. */
+  shapes: Record<string, number>;
+  /** The file models in models/index.json. */
+  models: ModelEntry[];
+}
+
+/** A finished frame, as the worker posts it. */
+export interface FrameMessage {
+  type: 'frame';
+  frame: number; // frames rendered so far, this one included
+  version: number; // the state version this frame shows (see Renderer.version)
+  width: number;
+  height: number;
+  target: 0 | 1; // shared path: the colour buffer that holds the frame
+  memory: SharedArrayBuffer | null; // shared path: sent again whenever memory grew
+  offset: number; // shared path: byte offset of the colour buffer
+  pixels: Uint8ClampedArray | null; // transfer path: the frame's pixels, transferred
+  ms: Float64Array; // milliseconds per stage, in STAGES order
+  frameMs: number; // the whole frame on the render thread
+  stats: FrameStats;
+  student: number; // bit i set: stage STAGES[i] ran student code in this frame
+}
+
+// ---- main -> worker ---------------------------------------------------------
+/** A presented frame's buffer going back: shared, the colour buffer it was in;
+ * transfer, its pixels (transferred back, to be rendered into again). */
+export interface ReleaseMessage {
+  type: 'release';
+  target: 0 | 1;
+  pixels: Uint8ClampedArray | null;
+}
+
+export type WorkerCall =
+  | { method: 'load'; args: [name: string] }
+  | { method: 'loadBytes'; args: [bytes: Uint8Array, label: string] }
+  | { method: 'loadMesh'; args: [mesh: MeshInput] }
+  | { method: 'set'; args: [options: SetOptions] }
+  | { method: 'overdraw'; args: [] }
+  // Student stages (stage-slots.ts): compile and use, back to the reference, the
+  // contract check on or off, and one frame each way for the compare view.
+  | { method: 'setCode'; args: [stage: StageName, source: string, helpers: string] }
+  | { method: 'useReference'; args: [stage: StageName] }
+  | { method: 'setContract'; args: [on: boolean] }
+  | { method: 'compare'; args: [] };
+
+/** The model a restarted render thread loads again: by name, or the very bytes or mesh. */
+export type ModelSource =
+  | { kind: 'load'; name: string }
+  | { kind: 'loadBytes'; bytes: Uint8Array; label: string }
+  | { kind: 'loadMesh'; mesh: MeshInput };
+
+/** What a render thread started again after a runaway stage takes over (student.ts). */
+export interface RestoreState {
+  version: number;
+  options: SetOptions;
+  model: ModelSource | null;
+  continuous: boolean;
+  contract: boolean;
+}
+
+export type ToWorker =
+  | {
+      type: 'init';
+      id: number;
+      wasmBase: string;
+      pageBase: string;
+      shared: boolean;
+      /** Where the render thread notes which stage runs student code (stage-watch.ts); null without shared memory. */
+      watch: SharedArrayBuffer | null;
+      /** A restart: the state to take over, before the first frame. */
+      restore: RestoreState | null;
+      /** A standby: load and take over the state, then wait for 'start' to render. */
+      hold?: boolean;
+    }
+  // A standby taking over: the options as they are now (they may have changed since
+  // it was made), and the version its frames show.
+  | { type: 'start'; restore: RestoreState }
+  | ({ type: 'call'; id: number; version: number } & WorkerCall)
+  | ReleaseMessage
+  | { type: 'run'; continuous: boolean };
+
+// ---- worker -> main ---------------------------------------------------------
+export type FromWorker =
+  | { type: 'reply'; id: number; ok: true; value: unknown }
+  | { type: 'reply'; id: number; ok: false; error: string }
+  | { type: 'error'; message: string }
+  // A student stage threw or failed the contract check; it is on the reference again.
+  | StageErrorMessage
+  | FrameMessage;
+
+export interface StageErrorMessage {
+  type: 'stage-error';
+  stage: StageName;
+  kind: 'runtime' | 'contract';
+  error: LocatedError;
+}
+
+/** What setCode answers: compiled and in use from the next frame, or where it failed. */
+export type SetCodeReply = { ok: true } | { ok: false; error: LocatedError };
+
+/** Both pictures of a compare, RGBA8, and the stage times of each frame. */
+export interface CompareReply {
+  width: number;
+  height: number;
+  student: Uint8ClampedArray;
+  reference: Uint8ClampedArray;
+  studentStages: Record<string, number>;
+  referenceStages: Record<string, number>;
+  /** Stages that ran student code in the student frame. */
+  studentMask: number;
+}
+
+export interface OverdrawResult {
+  width: number;
+  height: number;
+  counts: Uint16Array;
+}
