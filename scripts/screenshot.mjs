@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // The README's picture of the demo: the built page (dist/) under `vite preview`,
-// the Stanford Bunny in Gouraud shading with the live profiler, at 1280 x 800, in
+// the Stanford Bunny in Gouraud shading with the live profiler, at 1680 x 960, in
 // Debian's Chromium. Build first (the build lock keeps builds in a tree apart):
 //
 //   flock /tmp/easel-make.lock npx vite build && node scripts/screenshot.mjs [--out docs/demo.png]
@@ -16,7 +16,7 @@ import { chromium } from '@playwright/test';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const outIndex = process.argv.indexOf('--out');
 const out = path.resolve(root, outIndex > 0 ? process.argv[outIndex + 1] : 'docs/demo.png');
-const VIEWPORT = { width: 1280, height: 800 };
+const VIEWPORT = { width: 1680, height: 960 };
 // The profiler averages over the last second: let it fill before the picture.
 const SETTLE_MS = 1500;
 
