@@ -27,16 +27,16 @@ const frames = Number(option('frames', 100));
 const models = list('models', 'teapot,bunny,dragon');
 const modes = list('modes', 'gouraud');
 const rasters = list('rasters', 'halfspace');
-const port = Number(option('port', 4190));
+const port = Number(option('port', 4273)); // not 4190: fetch refuses that port (sieve)
 
 /** Serves dist/ with vite preview, which sends COOP/COEP: the shared-memory path. */
 async function startPreview() {
   const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
     cwd: root,
-    stdio: ['ignore', 'pipe', 'pipe'],
+    stdio: 'ignore',
   });
   const url = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 100; i++) {
+  for (let i = 0; i < 300; i++) {
     try {
       if ((await fetch(url)).ok) return { server, url };
     } catch {}
