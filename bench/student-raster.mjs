@@ -12,18 +12,10 @@
 // Checks the pictures too: the accessor stage must draw exactly what the direct one
 // draws, and both are compared with the reference. Writes
 // bench/results/student-raster.json and prints a table.
-import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from '@playwright/test';
+import { median, option, root, withBenchPage, writeResult } from './page.mjs';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
-
-function option(name, fallback) {
-  const i = process.argv.indexOf(`--${name}`);
-  return i > 0 && process.argv[i + 1] ? process.argv[i + 1] : fallback;
-}
 const frames = Number(option('frames', 60));
 const rounds = Number(option('rounds', 3));
 const shading = option('shading', 'flat');
@@ -36,28 +28,6 @@ const ROWS = [
   { name: 'js-direct', style: 'JavaScript, direct arrays (Figure 5)', file: 'tests/stages/raster-halfspace.js' },
   { name: 'js-accessors', style: 'JavaScript, accessors (Figure 6)', file: 'tests/stages/raster-accessors.js' },
 ];
-
-/** Serves dist/ with vite preview, which sends COOP/COEP: the shared-memory path. */
-async function startPreview() {
-  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
-    cwd: root,
-    stdio: ['ignore', 'pipe', 'pipe'],
-  });
-  const url = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 100; i++) {
-    try {
-      if ((await fetch(url)).ok) return { server, url };
-    } catch {}
-    await new Promise((r) => setTimeout(r, 200));
-  }
-  server.kill();
-  throw new Error(`vite preview did not answer on ${url}`);
-}
-
-const median = (values) => {
-  const s = [...values].sort((a, b) => a - b);
-  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
 
 /** Puts a row's raster stage in place; resolves once a frame with it is on the canvas. */
 async function use(page, row) {
@@ -93,24 +63,13 @@ async function picture(page, name) {
 }
 
 async function main() {
-  if (!fs.existsSync(path.join(root, 'dist/index.html'))) throw new Error('no dist/: run `npx vite build` first');
-  const { server, url } = await startPreview();
-  const browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
-  try {
-    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  await withBenchPage({ port, viewport: { width: 1400, height: 900 } }, async (page, environment) => {
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(url);
-    await page.waitForFunction(() => window.easel?.ready !== undefined);
-    await page.evaluate(() => window.easel.ready);
     await page.evaluate(() => {
       window.__stageErrors = [];
       window.easel.student.on((e) => e.type !== 'profile' && window.__stageErrors.push(e));
     });
-    const environment = await page.evaluate(() => ({ browser: navigator.userAgent, cores: navigator.hardwareConcurrency, isolated: crossOriginIsolated }));
     const counts = await page.evaluate((m) => window.easel.load(m), model);
     await page.evaluate(
       (o) => window.easel.set(o),
@@ -188,15 +147,10 @@ async function main() {
       stageErrors,
       pageErrors: errors,
     };
-    fs.mkdirSync(path.join(root, 'bench/results'), { recursive: true });
-    fs.writeFileSync(path.join(root, 'bench/results/student-raster.json'), JSON.stringify(out, null, 2));
-    console.log(`bench: ${environment.browser.match(/Chrome\/[\d.]+/)?.[0]}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}; wrote bench/results/student-raster.json`);
+    writeResult('student-raster.json', environment, out);
     if (!sameAsDirect) throw new Error('the accessor stage drew a different picture from the direct one');
     if (stageErrors.length) throw new Error(`stage errors during the run: ${JSON.stringify(stageErrors)}`);
-  } finally {
-    await browser.close();
-    server.kill();
-  }
+  });
 }
 
 main().catch((e) => {

@@ -1,0 +1,72 @@
+// What the benchmarks share: their options, and the built page (dist/) opened in
+// headless Chromium under vite preview, which sends COOP/COEP (the shared-memory
+// path), with window.easel ready.
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from '@playwright/test';
+
+export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+
+/** The value after --name on the command line, or the fallback. */
+export function option(name, fallback) {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 && process.argv[i + 1] ? process.argv[i + 1] : fallback;
+}
+
+export const median = (values) => {
+  const s = [...values].sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+
+async function startPreview(port) {
+  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
+    cwd: root,
+    stdio: 'ignore',
+  });
+  const url = `http://127.0.0.1:${port}/`;
+  for (let i = 0; i < 300; i++) {
+    try {
+      if ((await fetch(url)).ok) return { server, url };
+    } catch {}
+    await new Promise((r) => setTimeout(r, 200));
+  }
+  server.kill();
+  throw new Error(`vite preview did not answer on ${url}`);
+}
+
+/**
+ * Runs `measure(page, environment)` on the built page and closes everything after.
+ * Pick a port fetch accepts (not 4190: that is sieve's, and refused).
+ */
+export async function withBenchPage({ port, viewport }, measure) {
+  if (!fs.existsSync(path.join(root, 'dist/index.html'))) throw new Error('no dist/: run `npm run build` first');
+  const { server, url } = await startPreview(port);
+  const browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  try {
+    const page = await browser.newPage({ viewport });
+    await page.goto(url);
+    await page.waitForFunction(() => window.easel?.ready !== undefined);
+    await page.evaluate(() => window.easel.ready);
+    const environment = await page.evaluate(() => ({
+      browser: navigator.userAgent,
+      cores: navigator.hardwareConcurrency,
+      isolated: crossOriginIsolated,
+    }));
+    return await measure(page, environment);
+  } finally {
+    await browser.close();
+    server.kill();
+  }
+}
+
+/** Writes a result file under bench/results/ and says so, with the browser it ran in. */
+export function writeResult(name, environment, result) {
+  fs.mkdirSync(path.join(root, 'bench/results'), { recursive: true });
+  fs.writeFileSync(path.join(root, 'bench/results', name), JSON.stringify(result, null, 2));
+  console.log(`bench: ${environment.browser.match(/Chrome\/[\d.]+/)?.[0]}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}; wrote bench/results/${name}`);
+}
