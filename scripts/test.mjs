@@ -122,16 +122,22 @@ fs.mkdirSync(reports, { recursive: true });
   }
 }
 
-// ---- build: Vite ------------------------------------------------------------------
-{
-  console.log('\ntest: vite build');
-  // Under the build lock: dist/ must copy a finished WebAssembly module.
-  const code = await run('flock', ['/tmp/easel-make.lock', bin('vite'), 'build', '--logLevel', 'warn']);
+// ---- types and build: tsc, Vite ---------------------------------------------------
+// Each counts as one check: the types of every TypeScript file, then dist/ (which
+// the end-to-end tests serve). The build runs under the build lock: dist/ must copy
+// a finished WebAssembly module.
+for (const [name, cmd, args] of [
+  ['typecheck', bin('tsc'), ['--noEmit']],
+  ['build', 'flock', ['/tmp/easel-make.lock', bin('vite'), 'build', '--logLevel', 'warn']],
+]) {
+  console.log(`\ntest: ${name}`);
+  const code = await run(cmd, args);
   if (code !== 0) {
     total.failed += 1;
-    notes.push(`build failed (${code === -1 ? 'crash' : `code ${code}`})`);
+    notes.push(`${name} failed (${code === -1 ? 'crash' : `code ${code}`})`);
   } else {
-    notes.push('build ok');
+    total.passed += 1;
+    notes.push(`${name} ok`);
   }
 }
 

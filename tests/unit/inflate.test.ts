@@ -188,7 +188,7 @@ describe('round trips against node:zlib', () => {
     w.bits(1, 5).bits(1, 5).bits(14, 4); // 258 literal/length codes, 2 distance codes, 18 code-length codes
     // Code-length code: 0, 1, 2 two bits long; 17, 18 three bits (order 16 17 18 0 8 7 9 6 10 5 11 4 12 3 13 2 14 1).
     for (const len of [0, 3, 3, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 2]) w.bits(len, 3);
-    const [L0, L1, L2, ZEROS] = [[0, 2], [1, 2], [2, 2], [7, 3]]; // canonical codes: 0=00 1=01 2=10 18=111
+    const [L0, , L2, ZEROS] = [[0, 2], [1, 2], [2, 2], [7, 3]]; // canonical codes: 0=00 1=01 2=10 18=111
     const put = ([code, len]: number[]) => w.code(code, len);
     put(ZEROS).bits(97 - 11, 7); // symbols 0..96 unused
     put(L2).code(2, 2); // 'a' and 'b': 2 bits

@@ -575,3 +575,97 @@ EXPORT int32_t easel_gunzip(const uint8_t* bytes, uint32_t size, uint32_t max_by
 }
 
 EXPORT const uint8_t* easel_gunzip_result() { return data_or_null(g_gunzipped); }
+
+// ---- Reference renderer and error ----
+// The exact reference picture of the current scene and options, in its own
+// buffers (wasm/src/reference/), and the error of a frame against it.
+
+#include "reference/error.h"
+#include "reference/reference.h"
+
+namespace {
+reference::Picture g_reference;
+std::vector<double> g_referenceXY;
+}
+
+EXPORT int easel_reference_render() {
+  if (!between_frames("reference_render")) return -1;
+  std::string error;
+  return reference::render(g_scene, g_pipeline.options, g_reference, error) ? 0 : fail(error);
+}
+
+EXPORT const uint32_t* easel_reference_color() { return data_or_null(g_reference.color); }
+EXPORT const double* easel_reference_depth() { return data_or_null(g_reference.depth); }
+EXPORT const uint16_t* easel_reference_coverage() { return data_or_null(g_reference.coverage); }
+EXPORT const uint32_t* easel_reference_ids() { return data_or_null(g_reference.ids); }
+EXPORT int easel_reference_width() { return g_reference.width; }
+EXPORT int easel_reference_height() { return g_reference.height; }
+
+// The reference's snapped screen position of each vertex of the scene's triangle
+// list, x y in pixels (y down), NaN for a vertex that no drawn triangle uses.
+EXPORT uint32_t easel_reference_vertex_count() { return g_reference.frame.listVertices; }
+EXPORT const double* easel_reference_screen_xy() {
+  const reference::Frame& f = g_reference.frame;
+  g_referenceXY.assign(2 * size_t(f.listVertices), NAN);
+  for (uint32_t v : f.drawTris)
+    if (v < f.listVertices) g_referenceXY[2 * v] = double(f.vertices[v].x) / 256, g_referenceXY[2 * v + 1] = double(f.vertices[v].y) / 256;
+  return data_or_null(g_referenceXY);
+}
+
+// What the reference computed at pixel (x, y), 10 doubles: the winning triangle,
+// its window depth, barycentrics b0 b1 b2, perspective weights l0 l1 l2, u and v.
+// Returns 0, or -1 where no triangle covers the pixel.
+EXPORT int easel_reference_probe(int x, int y, double* out) {
+  if (!out) return fail("reference_probe: no output given");
+  reference::Sample s;
+  const bool hit = reference::probe(g_reference, x, y, s);
+  const double v[10] = {hit ? double(s.id) : -1, s.z, s.b.x, s.b.y, s.b.z, s.l.x, s.l.y, s.l.z, s.uv.x, s.uv.y};
+  std::memcpy(out, v, sizeof v);
+  return hit ? 0 : -1;
+}
+
+namespace {
+// 8 doubles: coverage share, max and mean colour difference, PSNR, depth-order
+// mistakes, pixels won by another triangle, pixels of differing coverage, pixels.
+int error_out(const uint32_t* picture, const uint32_t* ids, double* out) {
+  reference::ErrorFigures e;
+  reference::picture_error(g_reference, picture, ids, g_pipeline.options.background, e);
+  const double v[8] = {e.coverage, e.maxDiff, e.meanDiff, e.psnr, e.depthOrder, e.winnerDiffers, e.coverageDiffers, e.pixels};
+  std::memcpy(out, v, sizeof v);
+  return 0;
+}
+
+bool reference_fits(const char* what) {
+  if (g_reference.color.empty()) return fail(std::string(what) + ": no reference picture yet (easel_reference_render)"), false;
+  if (g_reference.width != g_pipeline.options.width || g_reference.height != g_pipeline.options.height)
+    return fail(std::string(what) + ": the reference is " + std::to_string(g_reference.width) + "x" +
+                std::to_string(g_reference.height) + ", the frame " + std::to_string(g_pipeline.options.width) + "x" +
+                std::to_string(g_pipeline.options.height) + ": render the reference again"), false;
+  return true;
+}
+}  // namespace
+
+// Any picture of the reference's size (a page-drawn variant's, say), and the same
+// frame drawn in the debug view 'triangles' (or null: no depth-order figures).
+EXPORT int easel_picture_error(const uint32_t* picture, const uint32_t* ids, double* out) {
+  if (!picture || !out) return fail("picture_error: no picture or no output given");
+  if (!reference_fits("picture_error")) return -1;
+  return error_out(picture, ids, out);
+}
+
+// The pipeline's frame in colour buffer `target`, drawn with the current options
+// by the C++ stages. The same frame is drawn again in the debug view 'triangles'
+// into the other colour buffer (overwriting it), then once more into `target`, so
+// that the depth and overdraw buffers and the statistics are the measured frame's.
+EXPORT int easel_error(int target, double* out) {
+  if (!out) return fail("error: no output given");
+  if (target < 0 || target > 1) return fail("error: target must be 0 or 1");
+  if (!between_frames("error") || !reference_fits("error")) return -1;
+  if (g_pipeline.options.shading == Shading::Wireframe) return fail("error: a wireframe frame has no reference");
+  const Debug debug = g_pipeline.options.debug;
+  g_pipeline.options.debug = Debug::Triangles;
+  const int drawn = easel_render(1 - target);
+  g_pipeline.options.debug = debug;
+  if (drawn || easel_render(target)) return -1;
+  return error_out(g_pipeline.colorBuffer(target), g_pipeline.colorBuffer(1 - target), out);
+}

@@ -26,7 +26,12 @@ const KIND: Record<StreamName, 'f32' | 'u32' | 'i32'> = {
   visible: 'u32', screenXY: 'i32', screenZ: 'f32', screenInvW: 'f32', drawTris: 'u32', drawIds: 'u32',
   listPosition: 'f32', listNormal: 'f32', listIndex: 'u32',
 };
-const EMPTY = { f32: new Float32Array(0), u32: new Uint32Array(0), i32: new Int32Array(0) };
+// Views over the module's memory may be over a SharedArrayBuffer (the shared build).
+const EMPTY: { f32: Float32Array<ArrayBufferLike>; u32: Uint32Array<ArrayBufferLike>; i32: Int32Array<ArrayBufferLike> } = {
+  f32: new Float32Array(0),
+  u32: new Uint32Array(0),
+  i32: new Int32Array(0),
+};
 
 export interface StageLight {
   kind: 'directional' | 'point';
