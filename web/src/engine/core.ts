@@ -404,10 +404,10 @@ export class EaselCore {
 
   /** What the reference computed at pixel (x, y): null where no triangle covers it. */
   referenceProbe(x: number, y: number): { id: number; z: number; b: number[]; l: number[]; uv: number[] } | null {
-    const p = this.module._malloc(11 * 8);
+    const p = this.module._malloc(10 * 8);
     try {
       if (this.module._easel_reference_probe(x, y, p) !== 0) return null;
-      const v = Array.from(new Float64Array(this.module.HEAPU8.buffer, p, 11));
+      const v = Array.from(new Float64Array(this.module.HEAPU8.buffer, p, 10));
       return { id: v[0], z: v[1], b: v.slice(2, 5), l: v.slice(5, 8), uv: v.slice(8, 10) };
     } finally {
       this.module._free(p);
