@@ -19,6 +19,9 @@ export default defineConfig({
     outDir: '../dist',
     emptyOutDir: true,
     target: 'es2022',
+    // The code panel's chunk (CodeMirror and acorn, about 700 kB) loads lazily,
+    // while the render thread starts: it is not on the path to the first frame.
+    chunkSizeWarningLimit: 800,
   },
   worker: {
     format: 'es',
