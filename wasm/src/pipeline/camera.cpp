@@ -1,8 +1,11 @@
 #include "pipeline/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "scene/scene.h"
 
 namespace easel {
 
@@ -17,6 +20,19 @@ glm::mat4 projection_matrix(const Camera& c, float aspect) {
   float h = c.orthoHeight;
   if (h <= 0) h = 2 * glm::length(vec(c.target) - vec(c.eye)) * std::tan(glm::radians(c.fovY) / 2);
   return glm::ortho(-h * aspect / 2, h * aspect / 2, -h / 2, h / 2, c.near, c.far);
+}
+
+Camera fitted_camera(const Scene& scene, const Options& options) {
+  Camera c = options.camera;
+  if (c.near > 0 && c.far > c.near) return c;
+  Bounds b = scene.worldBounds();
+  float r = std::max(b.radius(), 1e-30f);
+  float d = glm::length(vec(c.eye) - b.center());
+  c.far = (d + r) * 1.01f;
+  // A near plane too close wastes depth precision; inside the bounds keep a small one.
+  c.near = std::max(d - r, 0.0f) * 0.99f;
+  c.near = std::max(c.near, c.far * 1e-4f);
+  return c;
 }
 
 void set_frame_constants(Frame& f) {

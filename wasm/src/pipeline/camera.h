@@ -9,6 +9,12 @@ namespace easel {
 glm::mat4 view_matrix(const Camera& c);                   // world -> view: the eye at the origin, looking down -z
 glm::mat4 projection_matrix(const Camera& c, float aspect);  // view -> clip, OpenGL's conventions
 
+struct Scene;
+
+// The camera as frames draw it: near and far fitted to the scene's bounding sphere
+// when the options leave them open.
+Camera fitted_camera(const Scene& scene, const Options& options);
+
 // Sets f.viewMatrix, f.projMatrix, and turns f.lights (world space) into view space.
 void set_frame_constants(Frame& f);
 

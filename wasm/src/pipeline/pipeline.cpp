@@ -32,20 +32,6 @@ uint32_t Pipeline::neededStreams() const {
   return s;
 }
 
-// Near and far from the scene's bounding sphere, when the camera leaves them open.
-void Pipeline::fitCamera() {
-  fitted_ = options;
-  Camera& c = fitted_.camera;
-  if (c.near > 0 && c.far > c.near) return;
-  Bounds b = scene.worldBounds();
-  float r = std::max(b.radius(), 1e-30f);
-  float d = glm::length(glm::vec3(c.eye[0], c.eye[1], c.eye[2]) - b.center());
-  c.far = (d + r) * 1.01f;
-  // A near plane too close wastes depth precision; inside the bounds keep a small one.
-  c.near = std::max(d - r, 0.0f) * 0.99f;
-  c.near = std::max(c.near, c.far * 1e-4f);
-}
-
 // Every vertex stream the stages need, filled from the list before any stage runs
 // (object space; the object stage transforms them in place), so that a stage
 // replaced by the page's own code finds them ready and whole.
@@ -79,7 +65,8 @@ void Pipeline::beginFrame(int target) {
   allocationsAtBegin_ = allocation_count();
   const uint32_t streams = neededStreams();
   list_.assemble(scene, streams);
-  fitCamera();
+  fitted_ = options;
+  fitted_.camera = fitted_camera(scene, options);
   frame_.list = &list_;
   frame_.options = &fitted_;
   frame_.streams = streams;

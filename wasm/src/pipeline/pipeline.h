@@ -38,7 +38,6 @@ class Pipeline {
  private:
   void fillStreams(uint32_t streams);
   void sizeTargets(uint32_t streams);
-  void fitCamera();
 
   TriangleList list_;
   Frame frame_;

@@ -9,6 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "pipeline/camera.h"
 #include "reference/shade.h"
 #include "scene/scene.h"
 
@@ -143,22 +144,9 @@ void light_vertices(Frame& f) {
 
 }  // namespace
 
-Camera fitted_camera(const Scene& scene, const Options& options) {
-  Camera c = options.camera;
-  if (c.near > 0 && c.far > c.near) return c;
-  // Pipeline::fitCamera, expression for expression, in float.
-  Bounds b = scene.worldBounds();
-  float r = std::max(b.radius(), 1e-30f);
-  float d = glm::length(glm::vec3(c.eye[0], c.eye[1], c.eye[2]) - b.center());
-  c.far = (d + r) * 1.01f;
-  c.near = std::max(d - r, 0.0f) * 0.99f;
-  c.near = std::max(c.near, c.far * 1e-4f);
-  return c;
-}
-
 void build_frame(const Scene& scene, const Options& options, Frame& f) {
   f.options = options;
-  f.options.camera = fitted_camera(scene, options);
+  f.options.camera = fitted_camera(scene, options);  // the very planes the pipeline draws with
   f.width = options.width;
   f.height = options.height;
   const Camera& c = f.options.camera;

@@ -9,11 +9,6 @@ struct Scene;
 
 namespace reference {
 
-// The camera as the pipeline draws it: near and far fitted to the scene when the
-// options leave them open, by the pipeline's own rule and in its float numbers,
-// so that both draw with the very same planes.
-Camera fitted_camera(const Scene& scene, const Options& options);
-
 // Matrices, lights, material, and every list vertex in view and clip space;
 // culling; per-face (flat) or per-vertex (Gouraud, textured) lighting.
 void build_frame(const Scene& scene, const Options& options, Frame& f);
