@@ -38,3 +38,13 @@ export function pixel(rgba: Uint8ClampedArray, x: number, y: number): number {
   const i = 4 * (y * W + x);
   return (rgba[i] | (rgba[i + 1] << 8) | (rgba[i + 2] << 16) | (rgba[i + 3] << 24)) >>> 0;
 }
+
+// The debug view 'triangles' colours a triangle by its number in the list: the
+// same integer mix as raster/fragment.h.
+export function triangleColor(id: number): number {
+  let h = Math.imul(id, 0x9e3779b1) >>> 0;
+  h = (h ^ (h >>> 15)) >>> 0;
+  h = Math.imul(h, 0x85ebca77) >>> 0;
+  h = (h ^ (h >>> 13)) >>> 0;
+  return (0xff000000 | 0x303030 | (h & 0xcfcfcf)) >>> 0;
+}

@@ -4,7 +4,7 @@
 // is computed here from the snapped vertices the screen stage produced, by the
 // pixel-centre rule.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { core, H, init, loadScreenMesh, ORTHO, pixel, setup, W } from './raster-scene';
+import { core, H, init, loadScreenMesh, ORTHO, pixel, setup, triangleColor, W } from './raster-scene';
 
 beforeAll(init);
 
@@ -186,16 +186,6 @@ describe('DDA scanline coverage', () => {
   });
 });
 
-/** RGBA8 of pixel (x, y) as one number, R in the low byte. */
-// The debug view 'triangles' colours a triangle by its number in the list: the
-// same integer mix as raster/fragment.h.
-function triangleColor(id: number): number {
-  let h = Math.imul(id, 0x9e3779b1) >>> 0;
-  h = (h ^ (h >>> 15)) >>> 0;
-  h = Math.imul(h, 0x85ebca77) >>> 0;
-  h = (h ^ (h >>> 13)) >>> 0;
-  return (0xff000000 | 0x303030 | (h & 0xcfcfcf)) >>> 0;
-}
 
 describe('z-buffer', () => {
   // Two triangles that pierce each other along x = 32: A rises towards +x (nearer the

@@ -7,6 +7,7 @@ import path from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EaselCore } from '../../web/src/engine/core';
 import { loadModule, root } from './module';
+import { triangleColor } from './raster-scene';
 
 let core: EaselCore;
 beforeAll(async () => {
@@ -159,14 +160,6 @@ describe('reference clipping and interpolation', () => {
   });
 });
 
-// The debug view 'triangles' colours a triangle by its number (raster/fragment.h).
-function triangleColor(id: number): number {
-  let h = Math.imul(id, 0x9e3779b1) >>> 0;
-  h = (h ^ (h >>> 15)) >>> 0;
-  h = Math.imul(h, 0x85ebca77) >>> 0;
-  h = (h ^ (h >>> 13)) >>> 0;
-  return (0xff000000 | 0x303030 | (h & 0xcfcfcf)) >>> 0;
-}
 
 describe('error of a picture', () => {
   // T1 (z = 1) lies in front of T0 (z = 0) where they overlap: pixel (5, 5) is in both,
