@@ -198,11 +198,12 @@ describe('all five starters at once', () => {
 });
 
 describe('the helpers starter', () => {
-  it('gives the inverse transpose as the normal matrix', () => {
-    // Scale (2, 4, 8), then a translation: the normal matrix is diag(1/2, 1/4, 1/8).
+  it('gives the inverse transpose as the normal matrix, up to a positive scale', () => {
+    // Scale (2, 4, 8), then a translation: the inverse transpose diag(1/2, 1/4, 1/8),
+    // times det = 64.
     const m = [2, 0, 0, 0, 0, 4, 0, 0, 0, 0, 8, 0, 5, 6, 7, 1];
-    expect(helpers.normalMatrix(new Array(9), m)).toEqual([0.5, 0, 0, 0, 0.25, 0, 0, 0, 0.125]);
-    // A shear: check N = inverse(M3) transposed through N^T M3 = I.
+    expect(helpers.normalMatrix(new Array(9), m)).toEqual([32, 0, 0, 0, 16, 0, 0, 0, 8]);
+    // A shear (det 1): check N = inverse(M3) transposed through N^T M3 = I.
     const s = [1, 0, 0, 0, 0.5, 1, 0, 0, 0.25, 0.3, 1, 0, 0, 0, 0, 1];
     const n = helpers.normalMatrix(new Array(9), s);
     for (let r = 0; r < 3; r++)
@@ -211,6 +212,12 @@ describe('the helpers starter', () => {
         for (let k = 0; k < 3; k++) sum += n[3 * r + k] * s[4 * c + k]; // (N^T)[r][k] * M[k][c]
         expect(sum).toBeCloseTo(r === c ? 1 : 0, 12);
       }
+    // A mirror keeps normals pointing out: the inverse transpose of diag(-1, 1, 1) is itself.
+    expect(helpers.normalMatrix(new Array(9), [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).map((x: number) => x + 0))
+      .toEqual([-1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    // Flattened by a scale of 0 along y: normals all go along y, as in the reference stage.
+    expect(helpers.normalMatrix(new Array(9), [1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).map((x: number) => x + 0))
+      .toEqual([0, 0, 0, 0, 1, 0, 0, 0, 0]);
   });
   it('lights as the reference does: ambient only from behind, a capped highlight in front', () => {
     const material = { ambient: 0.1, diffuse: 0.8, specular: 0.5, shininess: 8 };

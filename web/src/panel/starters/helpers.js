@@ -35,21 +35,23 @@ export function transformDirection(out, m, x, y, z) {
 }
 
 /**
- * out = the inverse transpose of M's 3x3 part: 9 floats, column-major
- * (element (r, c) at out[3c + r]). Normals go through this matrix: it keeps
- * them at right angles to the surface even when the object is scaled
- * unevenly.
+ * out = the matrix normals go through, for M's 3x3 part: 9 floats,
+ * column-major (element (r, c) at out[3c + r]). It keeps normals at right
+ * angles to the surface even when the object is scaled unevenly. It is the
+ * inverse transpose up to a positive scale, which normalizing takes away.
  */
 export function normalMatrix(out, m) {
   const a = m[0], b = m[4], c = m[8]; // row 0
   const d = m[1], e = m[5], f = m[9]; // row 1
   const g = m[2], h = m[6], i = m[10]; // row 2
-  // The inverse is the transposed cofactor matrix over the
-  // determinant, so the inverse transpose is the cofactor matrix
-  // itself over it.
+  // The inverse is the transposed cofactor matrix over the determinant,
+  // so the inverse transpose is the cofactor matrix over it. Only the
+  // determinant's sign is kept (a mirror turns normals inside out): the
+  // cofactors need no division, so a scale of 0 that flattens the object
+  // still leaves its normals defined, as in the reference stage.
   const A = e * i - f * h, B = f * g - d * i, C = d * h - e * g;
   const det = a * A + b * B + c * C;
-  const s = det === 0 ? 0 : 1 / det;
+  const s = det < 0 ? -1 : 1;
   // row 0
   out[0] = A * s;
   out[3] = B * s;
