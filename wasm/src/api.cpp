@@ -306,6 +306,7 @@ EXPORT int easel_set_texture_rgba(const uint8_t* rgba, int width, int height) {
   t.texels.resize(size_t(width) * height);
   std::memcpy(t.texels.data(), rgba, t.texels.size() * 4);
   g_scene.heightMap = height_from_luminance(t);
+  ++g_scene.textureVersion;
   return 0;
 }
 
@@ -346,6 +347,17 @@ EXPORT int easel_frame_end() {
   return 0;
 }
 
+// A frame the page draws whole with its own renderer (the WebGL2 baseline): the
+// frame's matrices, lights, material and camera are set for it to read, and colour
+// buffer `target` is sized for its picture; no stage may run in it.
+EXPORT int easel_frame_begin_outside(int target) {
+  if (in_frame()) return fail("frame_begin_outside: the previous frame has not ended");
+  if (target < 0 || target > 1) return fail("frame_begin_outside: target must be 0 or 1");
+  g_pipeline.beginOutsideFrame(target);
+  g_lastStage = kStageCount - 1;
+  return 0;
+}
+
 EXPORT int easel_render(int target) {
   if (easel_frame_begin(target)) return -1;
   for (int s = 0; s < kStageCount; ++s) g_pipeline.runStage(Stage(s));
@@ -376,7 +388,7 @@ EXPORT double easel_heap_bytes() {
 // ---- The frame's streams, for stages written in JavaScript ---------------
 // Each stream by number: its first element, its length in elements, and (for
 // those a stage writes) a resize that keeps the capacity from frame to frame.
-// The numbers are FrameStream's below; web/src/engine/streams.ts names them.
+// The numbers are FrameStream's below; web/src/engine/stage-frame.ts names them.
 
 namespace {
 
@@ -387,6 +399,7 @@ enum FrameStream : int {
   kScreenXYS, kScreenZS, kScreenInvWS,             // per screen vertex
   kDrawTrisS, kDrawIdsS,                           // uint32
   kListPositionS, kListNormalS, kListIndexS,       // the assembled list: read only
+  kListColorS, kListUVS,
   kFrameStreamCount
 };
 
@@ -416,6 +429,8 @@ StreamRef frame_stream(int id) {
     case kDrawIdsS: return ref(f.drawIds, true);
     case kListPositionS: return ref(f.list->positions, false);
     case kListNormalS: return ref(f.list->normals, false);
+    case kListColorS: return ref(f.list->colors, false);
+    case kListUVS: return ref(f.list->uvs, false);
     default: return ref(f.list->indices, false);
   }
 }
@@ -541,12 +556,18 @@ EXPORT int easel_make_texture(const char* name, int size) {
   if (size < 1 || size > 4096) return fail("make_texture: size " + std::to_string(size) + " is outside 1..4096");
   if (!make_texture(name, size, g_scene.texture)) return fail(std::string("unknown texture '") + name + "'");
   g_scene.heightMap = height_from_luminance(g_scene.texture);
+  ++g_scene.textureVersion;
   return 0;
 }
 
 EXPORT const uint32_t* easel_texture_texels() { return data_or_null(g_scene.texture.texels); }
 EXPORT int easel_texture_width() { return g_scene.texture.width; }
 EXPORT int easel_texture_height() { return g_scene.texture.height; }
+// The sampler: filter (0 nearest, 1 bilinear) + 2 * wrap (0 repeat, 1 clamp).
+EXPORT int easel_texture_sampler() { return int(g_scene.texture.filter) + 2 * int(g_scene.texture.wrap); }
+// What a renderer that keeps its own copy of the scene watches: 0 the triangle
+// list's version, 1 the texture's.
+EXPORT uint32_t easel_scene_version(int which) { return which == 0 ? g_scene.version : g_scene.textureVersion; }
 
 // ---- Loaders --------------------------------------------------------------
 // gzip on its own, for tools and tests of the decoder that load_model uses.

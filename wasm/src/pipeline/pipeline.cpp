@@ -61,9 +61,9 @@ void Pipeline::sizeTargets(uint32_t streams) {
   for (Stream<uint32_t>& c : color_) c.resize(pixels);
 }
 
-void Pipeline::beginFrame(int target) {
+// What every frame starts with: the list, the fitted camera, the constants.
+void Pipeline::prepare(uint32_t streams) {
   allocationsAtBegin_ = allocation_count();
-  const uint32_t streams = neededStreams();
   list_.assemble(scene, streams);
   fitted_ = options;
   fitted_.camera = fitted_camera(scene, options);
@@ -75,6 +75,15 @@ void Pipeline::beginFrame(int target) {
   set_frame_constants(frame_);
   frame_.texture = scene.texture.empty() ? nullptr : &scene.texture;
   frame_.heightMap = scene.heightMap.empty() ? nullptr : scene.heightMap.data();
+  frame_.trianglesIn = list_.triangleCount();
+  frame_.trianglesDrawn = 0;
+  frame_.pixelsWritten = 0;
+}
+
+void Pipeline::beginFrame(int target) {
+  outside_ = false;
+  const uint32_t streams = neededStreams();
+  prepare(streams);
   fillStreams(streams);
   sizeTargets(streams);
   Framebuffer& t = frame_.target;
@@ -83,9 +92,18 @@ void Pipeline::beginFrame(int target) {
   std::fill(t.color, t.color + pixels, options.background);
   if (t.depth) std::fill(t.depth, t.depth + pixels, 1.0f);
   if (t.overdraw) std::fill(t.overdraw, t.overdraw + pixels, uint16_t(0));
-  frame_.trianglesIn = list_.triangleCount();
-  frame_.trianglesDrawn = 0;
-  frame_.pixelsWritten = 0;
+}
+
+void Pipeline::beginOutsideFrame(int target) {
+  prepare(neededStreams());
+  outside_ = true;
+  for (Stream<uint32_t>& c : color_) c.resize(size_t(options.width) * options.height);
+  Framebuffer& t = frame_.target;
+  t.width = options.width;
+  t.height = options.height;
+  t.color = color_[target].data();
+  t.depth = nullptr;  // the page's renderer keeps its own depth
+  t.overdraw = nullptr;
 }
 
 void Pipeline::runStage(Stage stage) {
@@ -108,7 +126,8 @@ void Pipeline::runStage(Stage stage) {
 
 void Pipeline::endFrame() {
   stats_.trianglesIn = frame_.trianglesIn;
-  stats_.trianglesDrawn = uint32_t(frame_.drawIds.size());  // whoever ran the screen stage
+  // Whoever ran the screen stage; an outside renderer is handed every triangle.
+  stats_.trianglesDrawn = outside_ ? frame_.trianglesIn : uint32_t(frame_.drawIds.size());
   stats_.pixelsWritten = double(frame_.pixelsWritten);
   stats_.streams = frame_.streams;
   stats_.allocations = uint32_t(allocation_count() - allocationsAtBegin_);

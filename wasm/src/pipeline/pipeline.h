@@ -24,6 +24,10 @@ class Pipeline {
   // Assembles the triangle list, sizes the streams the options need and clears
   // colour buffer `target` (0 or 1), depth and overdraw.
   void beginFrame(int target);
+  // A frame that a renderer of the page's own draws whole (the WebGL2 baseline):
+  // the list assembled, the camera fitted and the constants set, colour buffer
+  // `target` sized, and no stream filled. It ends with endFrame.
+  void beginOutsideFrame(int target);
   void runStage(Stage stage);
   void endFrame();
 
@@ -36,6 +40,7 @@ class Pipeline {
   uint32_t neededStreams() const;
 
  private:
+  void prepare(uint32_t streams);
   void fillStreams(uint32_t streams);
   void sizeTargets(uint32_t streams);
 
@@ -47,6 +52,7 @@ class Pipeline {
   FrameStats stats_;
   uint64_t allocationsAtBegin_ = 0;
   Options fitted_;  // the options with near/far fitted to the scene
+  bool outside_ = false;  // the frame is drawn by the page's own renderer
 };
 
 }  // namespace easel

@@ -47,6 +47,7 @@ struct Scene {
   Texture texture;
   std::vector<float> heightMap;  // texture-sized, for bump mapping
   uint32_t version = 0;          // bumped on every change that alters the triangle list
+  uint32_t textureVersion = 0;   // bumped on every new texture
 
   // Replaces everything with one object showing `mesh`, centred at the origin.
   void setSingle(Mesh&& mesh);

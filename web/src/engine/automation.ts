@@ -6,6 +6,7 @@ import { SHAPE_NAMES } from './models';
 import { studentAutomation, type EaselStudent } from './student-automation';
 import { studentHost } from './student-host';
 import { checkOptions } from './options';
+import type { ErrorFigures } from './protocol';
 import {
   STAGES,
   type FramePath,
@@ -43,6 +44,8 @@ export interface Easel {
   bench(frames: number): Promise<BenchResult>;
   pixels(): Promise<{ width: number; height: number; rgba: Uint8ClampedArray }>;
   overdraw(): Promise<OverdrawResult>;
+  /** The error of the frame as drawn now against the exact reference; null in wireframe. */
+  error(): Promise<ErrorFigures | null>;
   stats(): EaselStats;
   /** Resolves once a frame showing every change made so far is on the canvas. */
   frame(): Promise<void>;
@@ -156,6 +159,11 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
     async overdraw() {
       await ready;
       return need().demo.renderer.overdraw();
+    },
+
+    async error() {
+      await ready;
+      return need().demo.renderer.error();
     },
 
     stats() {

@@ -180,7 +180,8 @@ export class EaselCore {
     if (o.width !== undefined || o.height !== undefined) this.check(m._easel_set_size(o.width ?? this.width, o.height ?? this.height));
     if (o.shading !== undefined) this.check(m._easel_set_shading(SHADINGS.indexOf(o.shading)));
     if (o.raster !== undefined) {
-      if (o.raster !== 'canvas2d') this.check(m._easel_set_raster(CORE_RASTERS.indexOf(o.raster as (typeof CORE_RASTERS)[number])));
+      const core = CORE_RASTERS.indexOf(o.raster as (typeof CORE_RASTERS)[number]);
+      if (core >= 0) this.check(m._easel_set_raster(core)); // the others are drawn by the page
       this.rasterName = o.raster;
     }
     if (o.zbuffer !== undefined) this.check(m._easel_set_zbuffer(o.zbuffer ? 1 : 0));
@@ -246,6 +247,12 @@ export class EaselCore {
     this.check(this.module._easel_frame_begin(target));
   }
 
+  /** A frame the page draws whole with its own renderer (the WebGL2 baseline): the
+   * frame's matrices, lights and camera are set, no stream is filled, no stage may run. */
+  beginOutsideFrame(target: 0 | 1): void {
+    this.check(this.module._easel_frame_begin_outside(target));
+  }
+
   runStage(stage: StageName): void {
     this.check(this.module._easel_run_stage(oneOf('stage', stage, STAGES)));
   }
@@ -254,7 +261,7 @@ export class EaselCore {
     this.check(this.module._easel_frame_end());
   }
 
-  /** A whole frame in C++ (the canvas2d raster needs the page: see canvas2d-raster.ts). */
+  /** A whole frame in C++ (the canvas2d and webgl2 rasters need the page: see canvas2d-raster.ts, webgl2-raster.ts). */
   render(target: 0 | 1 = 0): void {
     this.check(this.module._easel_render(target));
   }

@@ -18,8 +18,8 @@ export type Shading = (typeof SHADINGS)[number];
 
 /** Raster variants in C++, by their number in the C API. */
 export const CORE_RASTERS = ['dda', 'halfspace'] as const;
-/** Every raster variant: canvas2d lives in the page (canvas2d-raster.ts). */
-export const RASTERS = [...CORE_RASTERS, 'canvas2d'] as const;
+/** Every raster variant: canvas2d and webgl2 live in the page (canvas2d-raster.ts, webgl2-raster.ts). */
+export const RASTERS = [...CORE_RASTERS, 'canvas2d', 'webgl2'] as const;
 
 export const DEBUG_VIEWS = ['none', 'overdraw', 'depth', 'normals', 'triangles'] as const;
 export type DebugView = (typeof DEBUG_VIEWS)[number];

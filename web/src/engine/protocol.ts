@@ -78,7 +78,8 @@ export type WorkerCall =
   | { method: 'setCode'; args: [stage: StageName, source: string, helpers: string] }
   | { method: 'useReference'; args: [stage: StageName] }
   | { method: 'setContract'; args: [on: boolean] }
-  | { method: 'compare'; args: [] };
+  | { method: 'compare'; args: [] }
+  | { method: 'error'; args: [] };
 
 /** The model a restarted render thread loads again: by name, or the very bytes or mesh. */
 export type ModelSource =
@@ -145,6 +146,18 @@ export interface CompareReply {
   referenceStages: Record<string, number>;
   /** Stages that ran student code in the student frame. */
   studentMask: number;
+}
+
+/** The error of a frame against the exact reference (DESIGN.md, Correctness and error):
+ * the share of pixels whose coverage differs, the largest and mean colour difference
+ * per channel (0..255), PSNR in dB, and pixels where a farther triangle won (-1 when
+ * the variant cannot show which triangle won). */
+export interface ErrorFigures {
+  coverage: number;
+  maxDiff: number;
+  meanDiff: number;
+  psnr: number;
+  depthOrder: number;
 }
 
 export interface OverdrawResult {

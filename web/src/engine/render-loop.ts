@@ -23,7 +23,8 @@
 // come back to be reused; views are made again only when a buffer moved.
 import type { EaselCore } from './core';
 import { Canvas2DRaster } from './canvas2d-raster';
-import { STAGES, type CompareReply, type FrameMessage, type FramePath, type SetOptions, type StageErrorMessage } from './protocol';
+import { STAGES, type CompareReply, type ErrorFigures, type FrameMessage, type FramePath, type SetOptions, type StageErrorMessage } from './protocol';
+import { WebGL2Raster } from './webgl2-raster';
 import type { FrameLook, StageFailure, StageSlots } from './stage-slots';
 
 const RASTER = STAGES.indexOf('raster');
@@ -48,6 +49,7 @@ export class RenderLoop {
   private path: FramePath = 'transfer';
   private readonly scope: WorkerScope;
   private readonly canvas2d = new Canvas2DRaster();
+  private readonly webgl2 = new WebGL2Raster();
 
   // Pacing.
   private continuous = true;
@@ -87,8 +89,9 @@ export class RenderLoop {
     stats: null!,
     student: 0,
   };
-  // Compare views asked for, answered one frame pair each at the next free buffer.
-  private readonly compares: Array<(reply: CompareReply | Error) => void> = [];
+  // Frames drawn for an answer rather than to be shown (the compare view, the
+  // error figures), run in order at the next free buffer.
+  private readonly jobs: Array<(target: 0 | 1) => void> = [];
 
   // Frames are started from a message-channel task rather than a timer: no
   // clamping, and requests that arrive meanwhile are handled between frames.
@@ -103,8 +106,24 @@ export class RenderLoop {
 
   /** One frame with the student stages and one with every stage on the reference. */
   compare(): Promise<CompareReply> {
+    return this.job((target) => this.answerCompare(target));
+  }
+
+  /** The error of the frame as drawn now (student stages and raster variant as
+   * they are) against the exact reference; null in wireframe, which has none. */
+  error(): Promise<ErrorFigures | null> {
+    return this.job((target) => this.measureError(target));
+  }
+
+  private job<T>(run: (target: 0 | 1) => T): Promise<T> {
     return new Promise((resolve, reject) => {
-      this.compares.push((reply) => (reply instanceof Error ? reject(reply) : resolve(reply)));
+      this.jobs.push((target) => {
+        try {
+          resolve(run(target));
+        } catch (error) {
+          reject(error instanceof Error ? error : new Error(messageOf(error)));
+        }
+      });
       this.schedule();
     });
   }
@@ -192,10 +211,10 @@ export class RenderLoop {
     this.scheduled = false;
     if (!this.core) return;
     if (this.pendingSize && !this.applySize()) return;
-    if (this.compares.length) {
+    if (this.jobs.length) {
       const target = this.freeTarget();
       if (target === null) return; // a release will schedule the next frame
-      this.answerCompare(target);
+      this.jobs.shift()!(target);
       this.schedule();
       return;
     }
@@ -239,6 +258,7 @@ export class RenderLoop {
    * failure is returned, and the frame is not to be shown.
    */
   private runFrame(target: 0 | 1, reference: boolean): StageFailure | null {
+    if (this.look.raster === 'webgl2') return this.runWebGL2Frame(target);
     const c = this.core!;
     const m = this.message;
     const slots = this.slots;
@@ -277,6 +297,17 @@ export class RenderLoop {
       return { stage, kind: 'contract', error: { message: `a later stage failed after your ${stage} stage, which ran with the contract check off: ${messageOf(error)}` } };
     }
     c.endFrame();
+    return null;
+  }
+
+  /** A frame drawn whole by WebGL2: its time is all the raster stage's, read-back included. */
+  private runWebGL2Frame(target: 0 | 1): null {
+    const m = this.message;
+    m.student = 0;
+    m.ms.fill(0);
+    const t = performance.now();
+    this.webgl2.draw(this.core!, target, this.frameLook, this.look.background);
+    m.ms[RASTER] = performance.now() - t;
     return null;
   }
 
@@ -334,28 +365,65 @@ export class RenderLoop {
     this.scope.postMessage(message);
   }
 
-  /** The oldest compare asked for: a frame with the student stages, then one all
-   * reference, in the same buffer; neither is presented. */
-  private answerCompare(target: 0 | 1): void {
-    const answer = this.compares.shift()!;
+  /** A compare: a frame with the student stages, then one all reference, in the
+   * same buffer; neither is presented. */
+  private answerCompare(target: 0 | 1): CompareReply {
     const c = this.core!;
     const times = (): Record<string, number> => Object.fromEntries(STAGES.map((s, i) => [s, this.message.ms[i]]));
-    try {
-      const failure = this.runFrame(target, false);
-      if (failure) {
-        this.reportFailure(failure);
-        const where = failure.error.line !== undefined ? ` (line ${failure.error.line})` : '';
-        answer(new Error(`your ${failure.stage} stage failed${where}: ${failure.error.message}`));
-        return;
+    const student = this.pictureOrThrow(target, 'compare');
+    const studentMask = this.message.student;
+    const studentStages = times();
+    this.runFrame(target, true);
+    return { width: c.width, height: c.height, student, reference: c.colorView(target).slice(), studentStages, referenceStages: times(), studentMask };
+  }
+
+  /**
+   * The frame as drawn now, against the exact reference of the scene with the
+   * shading asked for (the Canvas 2D variant lights per-pixel modes per vertex and
+   * sorts instead of testing depth: its reference is still the true picture). The
+   * depth-order figures need the same frame in the 'triangles' view, which the
+   * Canvas 2D variant cannot draw; its figures leave them out.
+   */
+  private measureError(target: 0 | 1): ErrorFigures | null {
+    const c = this.core!;
+    if (this.look.shading === 'wireframe') return null;
+    const picture = this.pictureOrThrow(target, 'error');
+    let ids: Uint8ClampedArray | undefined;
+    if (this.look.raster !== 'canvas2d') {
+      const debug = c.debug;
+      c.set({ debug: 'triangles' });
+      try {
+        ids = this.pictureOrThrow(target, 'error');
+      } finally {
+        c.set({ debug });
       }
-      const studentMask = this.message.student;
-      const student = c.colorView(target).slice();
-      const studentStages = times();
-      this.runFrame(target, true);
-      answer({ width: c.width, height: c.height, student, reference: c.colorView(target).slice(), studentStages, referenceStages: times(), studentMask });
-    } catch (error) {
-      answer(new Error(`compare failed: ${messageOf(error)}`));
     }
+    const drawn = { shading: this.frameLook.shading as SetOptions['shading'], zbuffer: this.frameLook.zbuffer };
+    c.set({ shading: this.look.shading as SetOptions['shading'], zbuffer: drawn.zbuffer || this.look.raster === 'canvas2d' });
+    try {
+      c.referenceRender();
+    } finally {
+      c.set(drawn);
+    }
+    const { coverage, maxDiff, meanDiff, psnr, depthOrder } = c.pictureError(picture, ids);
+    return { coverage, maxDiff, meanDiff, psnr, depthOrder };
+  }
+
+  /** A copy of one frame drawn as it is shown, or the reason its student stage failed. */
+  private pictureOrThrow(target: 0 | 1, what: string): Uint8ClampedArray {
+    const c = this.core!;
+    let failure: StageFailure | null;
+    try {
+      failure = this.runFrame(target, false);
+    } catch (error) {
+      throw new Error(`${what} failed: ${messageOf(error)}`);
+    }
+    if (failure) {
+      this.reportFailure(failure);
+      const where = failure.error.line !== undefined ? ` (line ${failure.error.line})` : '';
+      throw new Error(`your ${failure.stage} stage failed${where}: ${failure.error.message}`);
+    }
+    return c.colorView(target).slice();
   }
 
   /** Colour buffer `target`, viewed in place; the view is made again only when the

@@ -12,6 +12,7 @@
 import type { MeshInput, StageName } from './core';
 import type {
   CompareReply,
+  ErrorFigures,
   FromWorker,
   FrameMessage,
   InitInfo,
@@ -143,6 +144,10 @@ export class Renderer {
 
   compare(): Promise<CompareReply> {
     return this.call({ method: 'compare', args: [] }, false);
+  }
+
+  error(): Promise<ErrorFigures | null> {
+    return this.call({ method: 'error', args: [] }, false);
   }
 
   /** Requests sent and not answered yet: their method and when they were sent. */

@@ -82,6 +82,13 @@ export class Requests {
       );
       return;
     }
+    if (message.method === 'error') {
+      this.loop.error().then(
+        (figures) => this.reply(id, figures),
+        (error) => this.replyError(id, error),
+      );
+      return;
+    }
     if (message.method === 'setContract') {
       this.loop.slots.contract = message.args[0] === true;
       this.reply(id, undefined);

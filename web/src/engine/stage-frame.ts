@@ -14,7 +14,7 @@ import type { EaselCore } from './core';
 const S = {
   position: 0, normal: 1, color: 2, uv: 3, tangent: 4, faceColor: 5, visible: 6,
   screenXY: 7, screenZ: 8, screenInvW: 9, drawTris: 10, drawIds: 11,
-  listPosition: 12, listNormal: 13, listIndex: 14,
+  listPosition: 12, listNormal: 13, listIndex: 14, listColor: 15, listUV: 16,
 } as const;
 type StreamName = keyof typeof S;
 // Listed once: refresh() runs before every student stage, and must not make a new list each time.
@@ -24,7 +24,7 @@ type View = Float32Array | Uint32Array | Int32Array;
 const KIND: Record<StreamName, 'f32' | 'u32' | 'i32'> = {
   position: 'f32', normal: 'f32', color: 'f32', uv: 'f32', tangent: 'f32', faceColor: 'f32',
   visible: 'u32', screenXY: 'i32', screenZ: 'f32', screenInvW: 'f32', drawTris: 'u32', drawIds: 'u32',
-  listPosition: 'f32', listNormal: 'f32', listIndex: 'u32',
+  listPosition: 'f32', listNormal: 'f32', listIndex: 'u32', listColor: 'f32', listUV: 'f32',
 };
 // Views over the module's memory may be over a SharedArrayBuffer (the shared build).
 const EMPTY: { f32: Float32Array<ArrayBufferLike>; u32: Uint32Array<ArrayBufferLike>; i32: Int32Array<ArrayBufferLike> } = {
@@ -57,6 +57,8 @@ export class StageFrame {
   // The triangle list, in object space: read only.
   listPositions = EMPTY.f32;
   listNormals = EMPTY.f32;
+  listColors = EMPTY.f32; // the model's vertex colours, when it has them
+  listUVs = EMPTY.f32;
   indices = EMPTY.u32;
 
   // Vertex streams: object, world, then view space; 3 floats per vertex (uv: 2).
@@ -354,4 +356,5 @@ const FIELD: Record<StreamName, string> = {
   faceColor: 'faceColors', visible: 'visible', screenXY: 'screenXY', screenZ: 'screenZ',
   screenInvW: 'screenInvW', drawTris: 'drawTris', drawIds: 'drawIds',
   listPosition: 'listPositions', listNormal: 'listNormals', listIndex: 'indices',
+  listColor: 'listColors', listUV: 'listUVs',
 };

@@ -22,6 +22,10 @@ export interface StageFrame {
   readonly listPositions: Float32Array;
   /** Object-space unit normals of the triangle list: x y z per list vertex. Empty (length 0) when the shading needs no normals (wireframe, flat). Read only. */
   readonly listNormals: Float32Array;
+  /** The model's own vertex colours, r g b in 0..1 per list vertex. Empty when the model has none. Read only. */
+  readonly listColors: Float32Array;
+  /** Texture coordinates u v per list vertex (2 floats). Empty when the shading needs none (only textured and bump do). Read only. */
+  readonly listUVs: Float32Array;
   /** Three list vertex numbers per triangle: triangle t is indices[3t], indices[3t+1], indices[3t+2], counter-clockwise seen from its front. Read only. */
   readonly indices: Uint32Array;
 

@@ -36,7 +36,7 @@ const SHADING_LABELS: Record<Shading, string> = {
   textured: 'Textured',
   bump: 'Bump',
 };
-const RASTER_LABELS: Record<string, string> = { dda: 'DDA', halfspace: 'Half-space', canvas2d: 'Canvas 2D' };
+const RASTER_LABELS: Record<string, string> = { dda: 'DDA', halfspace: 'Half-space', canvas2d: 'Canvas 2D', webgl2: 'WebGL2' };
 const DEBUG_LABELS: Record<DebugView, string> = {
   none: 'None',
   overdraw: 'Overdraw',
@@ -111,7 +111,8 @@ export class Panel {
       h('header', { class: 'brand' }, h('h1', {}, 'Easel'), h('p', {}, 'A 3D pipeline, stage by stage')),
       section('Model', h('div', { class: 'row' }, this.modelSelect), h('div', { class: 'row' }, openButton, this.fileInput), this.modelInfo),
       section('Shading', this.radioGroup('shading', SHADINGS.map((s) => [s, SHADING_LABELS[s]]), 3)),
-      section('Raster', this.radioGroup('raster', rasters.map((r) => [r, RASTER_LABELS[r] ?? r]), Math.min(3, rasters.length))),
+      // At most three a row, the rows as even as they go: four make two by two.
+      section('Raster', this.radioGroup('raster', rasters.map((r) => [r, RASTER_LABELS[r] ?? r]), Math.ceil(rasters.length / Math.ceil(rasters.length / 3)))),
       section(
         'Pipeline',
         this.toggle('zbuffer', 'Depth buffer'),

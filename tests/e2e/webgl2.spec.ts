@@ -1,0 +1,65 @@
+// The WebGL2 baseline end to end: Chromium's own GPU path (SwiftShader, headless)
+// draws the same scene with the same camera and lighting model, and its picture is
+// measured against the exact reference like any variant's. It follows the same
+// rules (pixel centres, no multisampling), so it must agree closely, but not
+// exactly: its subpixel precision and float arithmetic are its own.
+import type { Page } from '@playwright/test';
+import { expect, openEasel, test } from './fixtures';
+
+async function errorOf(page: Page, options: Record<string, unknown>) {
+  return page.evaluate(async (o) => {
+    window.easel.set(o as any);
+    await window.easel.frame();
+    return window.easel.error();
+  }, options);
+}
+
+test.describe('the WebGL2 baseline', () => {
+  test.beforeEach(async ({ page }) => {
+    await openEasel(page);
+    await page.evaluate(() => window.easel.load('teapot'));
+  });
+
+  test('is a raster variant, and draws every shading close to the exact reference', async ({ page, pageErrors }) => {
+    expect(await page.evaluate(() => window.easel.variants('raster'))).toContain('webgl2');
+    for (const shading of ['flat', 'gouraud', 'phong', 'textured']) {
+      const gl = await errorOf(page, { width: 320, height: 240, shading, raster: 'webgl2', zbuffer: true, cull: true });
+      const ours = await errorOf(page, { raster: 'halfspace' });
+      expect(gl, shading).not.toBeNull();
+      // Same coverage rules: a handful of pixels along edges at most (of 76,800).
+      expect(gl!.coverage, shading).toBeLessThan(1e-3);
+      expect(gl!.meanDiff, shading).toBeLessThan(1);
+      expect(gl!.psnr, shading).toBeGreaterThan(35);
+      expect(gl!.depthOrder, shading).toBeLessThan(40);
+      // ...while the half-space rasterizer is exact in coverage on the same frame.
+      expect(ours!.coverage, shading).toBe(0);
+    }
+    expect(pageErrors).toEqual([]);
+  });
+
+  test('counts every triangle as handed to the GPU, and has no reference in wireframe', async ({ page }) => {
+    const stats = await page.evaluate(async () => {
+      window.easel.set({ raster: 'webgl2', shading: 'gouraud' });
+      await window.easel.frame();
+      return window.easel.stats();
+    });
+    expect(stats.trianglesIn).toBe(2256);
+    expect(stats.trianglesDrawn).toBe(2256);
+    expect(await errorOf(page, { shading: 'wireframe' })).toBeNull();
+    const lines = await page.evaluate(async () => {
+      const { rgba } = await window.easel.pixels();
+      let light = 0;
+      for (let i = 0; i < rgba.length; i += 4) light += +(rgba[i] > 200 && rgba[i + 1] > 200);
+      return light;
+    });
+    expect(lines).toBeGreaterThan(2000); // the teapot's edges in the wireframe's light grey
+  });
+
+  test('draws on a static host too, where frames travel by transfer', async ({ page, staticURL }) => {
+    await openEasel(page, `${staticURL}/`);
+    await page.evaluate(() => window.easel.load('teapot'));
+    const gl = await errorOf(page, { width: 320, height: 240, shading: 'phong', raster: 'webgl2' });
+    expect(gl!.coverage).toBeLessThan(1e-3);
+    expect(await page.evaluate(() => window.easel.stats().path)).toBe('transfer');
+  });
+});
