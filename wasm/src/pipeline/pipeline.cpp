@@ -103,7 +103,9 @@ void Pipeline::beginOutsideFrame(int target) {
   t.height = options.height;
   t.color = color_[target].data();
   t.depth = nullptr;  // the page's renderer keeps its own depth
-  t.overdraw = nullptr;
+  // The overdraw view: the page's renderer writes its counts here, and the frame's
+  // end turns them into the same heat map as ours.
+  t.overdraw = fit_stream(overdraw_, size_t(t.width) * t.height, options.debug == Debug::Overdraw);
 }
 
 void Pipeline::runStage(Stage stage) {
@@ -125,6 +127,7 @@ void Pipeline::runStage(Stage stage) {
 }
 
 void Pipeline::endFrame() {
+  if (outside_) resolve_overdraw(frame_);
   stats_.trianglesIn = frame_.trianglesIn;
   // Whoever ran the screen stage; an outside renderer is handed every triangle.
   stats_.trianglesDrawn = outside_ ? frame_.trianglesIn : uint32_t(frame_.drawIds.size());

@@ -12,7 +12,7 @@
 // "outside" frame (easel_frame_begin_outside) sets without filling any stream.
 //
 // What it does differently, by design:
-// - the 'overdraw' debug view is not drawn (a GPU does not count fragments);
+// - the 'overdraw' view counts fragments by additive blending, so counts stop at 255;
 // - bump mapping is Phong with the texture as albedo (no height map);
 // - no student stage runs in its frames;
 // - the read-back (readPixels) is part of its frame time, as our presentation
@@ -48,6 +48,7 @@ export function glMode(shading: string, debug: string): Mode {
   if (debug === 'triangles') return 'TRIANGLES';
   if (debug === 'depth') return 'DEPTH';
   if (debug === 'normals') return 'NORMALS';
+  if (debug === 'overdraw') return 'OVERDRAW';
   const modes: Record<string, Mode> = { wireframe: 'WIRE', flat: 'FLAT', gouraud: 'GOURAUD', phong: 'PHONG', textured: 'TEXTURED', bump: 'BUMP' };
   return modes[shading];
 }
@@ -61,6 +62,7 @@ export class WebGL2Raster {
   private texture: WebGLTexture | null = null;
   private textureVersion = -1;
   private readBack: Uint8Array | null = null;
+  private counts: Uint8Array | null = null; // the overdraw view's read-back
 
   // Per-frame numbers, in arrays made once (house rule 1).
   private readonly modelView = new Float32Array(16);
@@ -98,7 +100,8 @@ export class WebGL2Raster {
       }
       gl.bindVertexArray(null);
       // Reading the picture back waits for the GPU to finish it: the frame's true cost.
-      gl.readPixels(0, 0, core.width, core.height, gl.RGBA, gl.UNSIGNED_BYTE, this.colorBytes(core, target));
+      if (mode === 'OVERDRAW') this.readCounts(gl, core);
+      else gl.readPixels(0, 0, core.width, core.height, gl.RGBA, gl.UNSIGNED_BYTE, this.colorBytes(core, target));
       return submitted;
     } finally {
       core.endFrame();
@@ -258,11 +261,18 @@ export class WebGL2Raster {
   }
 
   private setState(gl: WebGL2RenderingContext, look: FrameLook, bg: number, mode: Mode): void {
-    gl.clearColor((bg & 0xff) / 255, ((bg >>> 8) & 0xff) / 255, ((bg >>> 16) & 0xff) / 255, 1);
+    const counting = mode === 'OVERDRAW';
+    if (counting) gl.clearColor(0, 0, 0, 0);
+    else gl.clearColor((bg & 0xff) / 255, ((bg >>> 8) & 0xff) / 255, ((bg >>> 16) & 0xff) / 255, 1);
     gl.clearDepth(1);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    // Wireframe draws every edge, hidden ones too, as the pipeline's does.
-    if (look.zbuffer && mode !== 'WIRE') {
+    if (counting) {
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.ONE, gl.ONE);
+    } else gl.disable(gl.BLEND);
+    // Wireframe draws every edge, hidden ones too, as the pipeline's does; the
+    // overdraw view counts every fragment.
+    if (look.zbuffer && mode !== 'WIRE' && !counting) {
       gl.enable(gl.DEPTH_TEST);
       gl.depthFunc(gl.LESS); // strictly less: on equal depth the first drawn keeps the pixel
     } else gl.disable(gl.DEPTH_TEST);
@@ -270,6 +280,16 @@ export class WebGL2Raster {
     else gl.disable(gl.CULL_FACE);
     gl.cullFace(gl.BACK);
     gl.frontFace(gl.CW); // counter-clockwise seen from the eye, made clockwise by the flip in y
+  }
+
+  /** The overdraw view: the counts (red) read back into the frame's overdraw buffer,
+   * which the frame's end turns into the heat map. */
+  private readCounts(gl: WebGL2RenderingContext, core: EaselCore): void {
+    const n = core.width * core.height;
+    if (this.counts?.length !== 4 * n) this.counts = new Uint8Array(4 * n);
+    gl.readPixels(0, 0, core.width, core.height, gl.RGBA, gl.UNSIGNED_BYTE, this.counts);
+    const out = new Uint16Array(core.memory, core.module._easel_overdraw_buffer(), n);
+    for (let p = 0; p < n; p++) out[p] = this.counts[4 * p];
   }
 
   /** Colour buffer `target` as bytes, viewed in place; made again only when it moved. */

@@ -11,9 +11,10 @@
 //   WIRE       the triangle's edges, about one pixel wide (faces layout)
 //   TRIANGLES  each triangle in the colour the 'triangles' debug view hashes
 //   DEPTH, NORMALS  the debug views of the same names
+//   OVERDRAW   one count per fragment (added up by blending, with no depth test)
 // Everything is lit in view space: the eye at the origin looking down -z.
 
-export const MODES = ['FLAT', 'GOURAUD', 'TEXTURED', 'PHONG', 'BUMP', 'WIRE', 'TRIANGLES', 'DEPTH', 'NORMALS'] as const;
+export const MODES = ['FLAT', 'GOURAUD', 'TEXTURED', 'PHONG', 'BUMP', 'WIRE', 'TRIANGLES', 'DEPTH', 'NORMALS', 'OVERDRAW'] as const;
 export type Mode = (typeof MODES)[number];
 
 /** Modes drawn from the faces layout: three vertices of its own per triangle. */
@@ -150,6 +151,8 @@ void main() {
   c = vec3(1.0 - gl_FragCoord.z);
 #elif defined(NORMALS)
   c = directionOr(vNormal, vec3(0)) * 0.5 + 0.5;
+#elif defined(OVERDRAW)
+  c = vec3(1.0 / 255.0, 0, 0); // one step of red: blending adds the steps up, exactly
 #endif
   fragColor = vec4(c, 1);
 }
