@@ -34,6 +34,7 @@ export default function raster(frame) {
     const f = frame.drawIds[t];
     const rgbFlat = flat ? frame.rgba(faceColors[3 * f], faceColors[3 * f + 1], faceColors[3 * f + 2]) : 0;
     const invArea = f32(1 / area);
+    const dzb = (bz - az) / area, dzc = (cz - az) / area; // depth from corner a, in doubles
     for (let y = minY; y <= maxY; y++) {
       const py = 256 * y + 128;
       for (let x = minX; x <= maxX; x++) {
@@ -42,9 +43,7 @@ export default function raster(frame) {
         const e1 = (ax - cx) * (py - cy) - (ay - cy) * (px - cx);
         const e2 = (bx - ax) * (py - ay) - (by - ay) * (px - ax);
         if (e0 + b0 < 0 || e1 + b1 < 0 || e2 + b2 < 0) continue;
-        // Depth in float32, as the reference computes it.
-        const l0 = f32(e0 * invArea), l1 = f32(e1 * invArea), l2 = f32(e2 * invArea);
-        const d = f32(f32(f32(l0 * az) + f32(l1 * bz)) + f32(l2 * cz));
+        const d = f32(az + (e1 * dzb + e2 * dzc));
         if (depth) {
           const i = y * width + x;
           if (!(d < depth[i])) continue;
@@ -52,6 +51,7 @@ export default function raster(frame) {
         }
         if (flat) { frame.setPixel(x, y, rgbFlat); continue; }
         // Perspective-correct weights: interpolate attribute / w, divide by 1 / w.
+        const l0 = f32(e0 * invArea), l1 = f32(e1 * invArea), l2 = f32(e2 * invArea);
         const w0 = l0 * aw, w1 = l1 * bw, w2 = l2 * cw, s = w0 + w1 + w2;
         const ka = w0 / s, kb = w1 / s, kc = w2 / s;
         frame.setPixel(x, y, frame.rgba(

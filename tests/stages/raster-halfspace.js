@@ -26,6 +26,10 @@ export default function raster(frame) {
     const f = drawIds[t];
     const rgbFlat = flat ? frame.rgba(faceColors[3 * f], faceColors[3 * f + 1], faceColors[3 * f + 2]) : 0;
     const invArea = f32(1 / area);
+    // Depth from corner a, z = za + (E1 (zb - za) + E2 (zc - za)) / area, in doubles
+    // from the exact E: every triangle of one plane then rounds it to the same float,
+    // so coplanar triangles do not z-fight (the reference's formula, to the bit).
+    const za = z[a], dzb = (z[b] - za) / area, dzc = (z[c] - za) / area;
     for (let y = minY; y <= maxY; y++) {
       const py = 256 * y + 128;
       for (let x = minX; x <= maxX; x++) {
@@ -35,18 +39,15 @@ export default function raster(frame) {
         const e1 = (ax - cx) * (py - cy) - (ay - cy) * (px - cx);
         const e2 = (bx - ax) * (py - ay) - (by - ay) * (px - ax);
         if (e0 + b0 < 0 || e1 + b1 < 0 || e2 + b2 < 0) continue;
-        // Depth as the reference computes it, in float32: where two surfaces fold
-        // over each other at a silhouette their depths differ by less than a
-        // float's precision, and only the same arithmetic picks the same winner.
-        const l0 = f32(e0 * invArea), l1 = f32(e1 * invArea), l2 = f32(e2 * invArea);
         const i = y * width + x;
-        const d = f32(f32(f32(l0 * z[a]) + f32(l1 * z[b])) + f32(l2 * z[c]));
+        const d = f32(za + (e1 * dzb + e2 * dzc));
         if (depth) {
           if (!(d < depth[i])) continue;
           depth[i] = d;
         }
         if (flat) { color[i] = rgbFlat; continue; }
         // Perspective-correct weights: interpolate attribute / w, divide by 1 / w.
+        const l0 = f32(e0 * invArea), l1 = f32(e1 * invArea), l2 = f32(e2 * invArea);
         const w0 = l0 * iw[a], w1 = l1 * iw[b], w2 = l2 * iw[c], s = w0 + w1 + w2;
         const ka = w0 / s, kb = w1 / s, kc = w2 / s;
         color[i] = frame.rgba(

@@ -28,6 +28,7 @@ namespace easel {
 
 namespace {
 
+using raster::PlaneDepth;
 using raster::write_fragment;
 
 // One edge's x on the current scanline, and how much it moves per scanline.
@@ -50,13 +51,16 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
   const Framebuffer& t = f.target;
   const int32_t* xy = f.screenXY.data();
   glm::vec2 p[3];
-  float z[3];
   for (int i = 0; i < 3; ++i) {
     // 24.8 fixed point to float pixels: exact, a float holds 24 bits and the guard
     // band needs 15 + 8 of them.
     p[i] = glm::vec2(float(xy[2 * v[i]]), float(xy[2 * v[i] + 1])) * (1.0f / kSubpixel);
-    z[i] = f.screenZ[v[i]];
   }
+  // Depth from vertex 0 (interpolate.h), in float like the rest: a constant depth is
+  // exact, so coplanar faces parallel to the screen tie and the first drawn keeps
+  // them; on a tilted plane b1 and b2, stepped in float, carry an ulp or two of their
+  // own, and coplanar triangles may still fight there.
+  const PlaneDepth<float> depth(glm::vec3(f.screenZ[v[0]], f.screenZ[v[1]], f.screenZ[v[2]]), 1.0f);
   float area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x);
   if (area == 0) return 0;  // a line or a point: no pixels
 
@@ -89,7 +93,7 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
     float b1 = glm::dot(g1, q), b2 = glm::dot(g2, q);
     for (int x = x0, pix = y * t.width + x0; x < x1; ++x, ++pix) {
       glm::vec3 b(1.0f - b1 - b2, b1, b2);
-      written += write_fragment(t, shader, pix, b.x * z[0] + b.y * z[1] + b.z * z[2], b);
+      written += write_fragment(t, shader, pix, depth.at(b1, b2), b);
       b1 += g1.x, b2 += g2.x;  // one pixel right
     }
   };

@@ -17,6 +17,7 @@ namespace easel {
 
 namespace {
 
+using raster::PlaneDepth;
 using raster::write_fragment;
 
 // The edge function of the directed edge a -> b at point p (all in subpixels):
@@ -67,8 +68,8 @@ inline int last_centre(int32_t c) { return (c - kSubpixel / 2) >> kSubpixelBits;
 // The pixels to visit, and what every pixel of the triangle shares.
 struct Box {
   int minX, maxX, minY, maxY;
-  float invArea;  // 1 / |twice the area|
-  glm::vec3 z;    // window depth at the three vertices
+  float invArea;             // 1 / |twice the area|, for the barycentrics the shader blends with
+  PlaneDepth<double> depth;  // window depth from E1 and E2 (interpolate.h: why double)
 };
 
 // The pixel loop: every centre of the box, tested against the three edges.
@@ -89,10 +90,11 @@ uint64_t fill(const Framebuffer& t, const S& shader, const Edge* e, const Box& b
       if ((w0 | w1 | w2) >= 0) {  // no sign bit set: inside all three edges
         inside = true;
         // Barycentrics in float: E (exact, at most 2^47) rounds to 24 significant
-        // bits, a relative error of 6e-8, far below what a colour or a depth shows.
-        glm::vec3 b = glm::vec3(float(w0 - bias0), float(w1 - bias1), float(w2 - bias2)) * box.invArea;
-        float z = glm::dot(b, box.z);  // depth is affine in screen space
-        written += write_fragment(t, shader, row + x, z, b);
+        // bits, a relative error of 6e-8, far below what a colour shows. Depth is
+        // worked out from E in double, so that coplanar triangles tie exactly.
+        const Int e1 = w1 - bias1, e2 = w2 - bias2;
+        glm::vec3 b = glm::vec3(float(w0 - bias0), float(e1), float(e2)) * box.invArea;
+        written += write_fragment(t, shader, row + x, box.depth.at(double(e1), double(e2)), b);
       } else if (inside) {
         break;  // a triangle is convex: once a row's span has ended, it has ended
       }
@@ -134,8 +136,9 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
     int a = positive ? (i + 1) % 3 : (i + 2) % 3, b = positive ? (i + 2) % 3 : (i + 1) % 3;
     e[i] = make_edge(X[a], Y[a], X[b], Y[b], px, py);
   }
-  Box box{minX, maxX, minY, maxY, 1.0f / float(positive ? area : -area),
-          glm::vec3(f.screenZ[v[0]], f.screenZ[v[1]], f.screenZ[v[2]])};
+  const int64_t size = positive ? area : -area;
+  Box box{minX, maxX, minY, maxY, 1.0f / float(size),
+          PlaneDepth<double>(glm::vec3(f.screenZ[v[0]], f.screenZ[v[1]], f.screenZ[v[2]]), double(size))};
   shader.triangle(v, id);
 
   // int32 is exact when the vertices span less than 2^14 subpixels (64 pixels) each

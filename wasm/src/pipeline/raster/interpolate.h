@@ -35,6 +35,35 @@ struct Perspective {
   }
 };
 
+// Window depth across a triangle, affine in screen space:
+//   z = z0 + (b1 (z1 - z0) + b2 (z2 - z0)) / area
+// with b1, b2 the weights of vertices 1 and 2 in units of 1 / area: the edge
+// functions E1, E2 and twice the area for the half-space rasterizer, barycentrics
+// and 1 for the DDA.
+//
+// Two triangles on one plane must give a shared pixel the very same depth, or the
+// strict depth test lets the second win wherever its rounding comes out lower (they
+// z-fight). The textbook b0 z0 + b1 z1 + b2 z2 fails even a constant depth: float
+// barycentrics sum to 1 only within an ulp. From z0, a constant depth is exactly z0
+// from any triangle, in float or in double. A tilted plane needs more, since the
+// roundings of b and of each product depend on the triangle. In double, from exact
+// integer E, the sum is within a few 2^-53 of the plane's value at the pixel centre,
+// (E0 z0 + E1 z1 + E2 z2) / area, which is the same whichever triangle of the plane
+// it is and whichever vertex is z0. That is 2^27 times finer than a float step of
+// depth, so every triangle rounds it to the same float unless it falls that close to
+// a midpoint between two floats (odds ~1e-8 a pixel). The brackets keep the sum the
+// same when vertices 1 and 2 trade places.
+// "One plane": the vertices' float depths coplanar over their snapped x, y. Always so
+// for a constant depth, and under an orthographic camera whose depth mapping is exact
+// in float; under perspective, snapping moves each vertex off the plane by up to 1/512
+// pixel, and the nearer of the two planes then wins, as it should.
+template <class T>
+struct PlaneDepth {
+  T z0, d1, d2;
+  PlaneDepth(glm::vec3 z, T area) : z0(z.x), d1((T(z.y) - z0) / area), d2((T(z.z) - z0) / area) {}
+  float at(T b1, T b2) const { return float(z0 + (b1 * d1 + b2 * d2)); }
+};
+
 // Three vertices of one attribute, and the attribute at weights l.
 struct Corner3 {
   glm::vec3 a[3];

@@ -33,7 +33,7 @@ function bias(ax, ay, bx, by) {
   return top || left ? 0 : -1;
 }
 
-const f32 = Math.fround; // rounds to float, as the reference computes depth
+const f32 = Math.fround; // rounds to float, as the reference does
 const WHITE = 0xffffffff;
 
 function drawTriangle(frame, i) {
@@ -84,7 +84,18 @@ function drawTriangle(frame, i) {
   const faceColor = flat ? faceRGBA(frame, frame.drawIds[i]) : 0;
   const k = frame.colors;
   const invArea = f32(1 / area);
-  const za = frame.screenZ[a], zb = frame.screenZ[b], zc = frame.screenZ[c];
+  // Depth is affine on the screen. From corner a, with E1 and E2
+  // the edge functions that weigh b and c:
+  //   z = za + (E1 (zb - za) + E2 (zc - za)) / area.
+  // Two triangles on one plane must give a shared pixel the very
+  // same depth, or the one drawn second wins wherever its rounding
+  // comes out lower (z-fighting). In doubles, from the exact E, the
+  // sum is far finer than a float's step, so every triangle of the
+  // plane rounds it to the same float; a constant depth is za
+  // exactly. The reference computes it so, to the bit.
+  const za = frame.screenZ[a];
+  const dzb = (frame.screenZ[b] - za) / area;
+  const dzc = (frame.screenZ[c] - za) / area;
   const wa = frame.screenInvW[a], wb = frame.screenInvW[b];
   const wc = frame.screenInvW[c];
 
@@ -92,17 +103,8 @@ function drawTriangle(frame, i) {
     let e0 = row0, e1 = row1, e2 = row2;
     for (let x = minX; x <= maxX; x++) {
       if (e0 + bias0 >= 0 && e1 + bias1 >= 0 && e2 + bias2 >= 0) {
-        // Barycentrics: each E over the area; they sum to 1 and
-        // weigh a, b, c.
-        const l0 = f32(f32(e0) * invArea);
-        const l1 = f32(f32(e1) * invArea);
-        const l2 = f32(f32(e2) * invArea);
         const p = y * width + x;
-        // Depth is affine on the screen. Computed in float as the
-        // reference does: where two surfaces meet at a silhouette
-        // their depths differ by less than a float can tell, and
-        // only the same arithmetic picks the same winner.
-        const z = f32(f32(f32(l0 * za) + f32(l1 * zb)) + f32(l2 * zc));
+        const z = f32(za + (e1 * dzb + e2 * dzc));
         // Strictly nearer: on a tie the triangle drawn first keeps
         // the pixel.
         if (!depth || z < depth[p]) {
@@ -112,8 +114,12 @@ function drawTriangle(frame, i) {
           } else if (k.length === 0) {
             color[p] = WHITE; // nothing was lit per vertex
           } else {
-            // Perspective-correct weights: blend attribute/w and
-            // 1/w, divide.
+            // Barycentrics: each E over the area; they sum to 1
+            // and weigh a, b, c. Then the perspective-correct
+            // weights: blend attribute/w and 1/w, divide.
+            const l0 = f32(f32(e0) * invArea);
+            const l1 = f32(f32(e1) * invArea);
+            const l2 = f32(f32(e2) * invArea);
             const q0 = l0 * wa, q1 = l1 * wb, q2 = l2 * wc;
             const s = q0 + q1 + q2;
             const ka = q0 / s, kb = q1 / s, kc = q2 / s;
