@@ -15,6 +15,9 @@ export function option(name, fallback) {
   return i > 0 && process.argv[i + 1] ? process.argv[i + 1] : fallback;
 }
 
+/** Whether --name is on the command line. */
+export const flag = (name) => process.argv.includes(`--${name}`);
+
 export const median = (values) => {
   const s = [...values].sort((a, b) => a - b);
   return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
@@ -36,8 +39,18 @@ async function startPreview(port) {
   throw new Error(`vite preview did not answer on ${url}`);
 }
 
+async function openEasel(browser, url, viewport) {
+  const page = await browser.newPage({ viewport });
+  await page.goto(url);
+  await page.waitForFunction(() => window.easel?.ready !== undefined);
+  await page.evaluate(() => window.easel.ready);
+  return page;
+}
+
 /**
- * Runs `measure(page, environment)` on the built page and closes everything after.
+ * Runs `measure(page, environment, reopen)` on the built page and closes everything
+ * after. `reopen()` closes the page and resolves to a fresh one: its own render
+ * thread and module, whose memory holds only what comes after.
  * Pick a port fetch accepts (not 4190: that is sieve's, and refused).
  */
 export async function withBenchPage({ port, viewport }, measure) {
@@ -48,16 +61,18 @@ export async function withBenchPage({ port, viewport }, measure) {
     args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
   });
   try {
-    const page = await browser.newPage({ viewport });
-    await page.goto(url);
-    await page.waitForFunction(() => window.easel?.ready !== undefined);
-    await page.evaluate(() => window.easel.ready);
+    let page = await openEasel(browser, url, viewport);
+    const reopen = async () => {
+      await page.close();
+      page = await openEasel(browser, url, viewport);
+      return page;
+    };
     const environment = await page.evaluate(() => ({
       browser: navigator.userAgent,
       cores: navigator.hardwareConcurrency,
       isolated: crossOriginIsolated,
     }));
-    return await measure(page, environment);
+    return await measure(page, environment, reopen);
   } finally {
     await browser.close();
     server.kill();

@@ -166,6 +166,20 @@ test('a bad OBJ file shows its error, and the previous model keeps rendering', a
   await expect.poll(() => page.evaluate(() => window.easel.stats().presentedFrames)).toBeGreaterThan(before);
 });
 
+test('a generated shape loads at another tessellation; a model file takes none', async ({ page }) => {
+  await openEasel(page);
+  // Newell's 32 patches at n x n quads, less the 8n zero-area triangles at the poles.
+  for (const n of [3, 12]) expect(await page.evaluate((n) => window.easel.load('teapot', { tessellation: n }), n)).toMatchObject({ triangles: 64 * n * n - 8 * n });
+  for (const [name, tessellation, message] of [
+    ['teapot', 0, /whole number from 1 to 256, not 0/],
+    ['sphere', 2.5, /whole number from 1 to 256, not 2.5/],
+    ['bunny', 8, /'bunny' is a model file; only the generated shapes/],
+  ] as const) {
+    const error = await page.evaluate(([m, t]) => window.easel.load(m, { tessellation: t }).then(() => 'loaded', (e) => e.message), [name, tessellation] as const);
+    expect(error).toMatch(message);
+  }
+});
+
 test('errors from window.easel say what was wrong', async ({ page }) => {
   await start(page);
   const messages = await page.evaluate(async () => {

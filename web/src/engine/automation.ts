@@ -37,7 +37,8 @@ export interface EaselStats extends FrameStats {
 export interface Easel {
   ready: Promise<void>;
   models(): string[];
-  load(name: string): Promise<LoadResult>;
+  /** A model by name; a generated shape at another tessellation with { tessellation }. */
+  load(name: string, options?: { tessellation?: number }): Promise<LoadResult>;
   loadMesh(mesh: MeshInput): Promise<LoadResult>;
   set(options: SetOptions): void;
   variants(stage: string): string[];
@@ -108,12 +109,12 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
 
     models,
 
-    async load(name) {
+    async load(name, options = {}) {
       await ready;
       if (typeof name !== 'string' || !models().includes(name)) {
         throw new Error(`load: unknown model ${JSON.stringify(name)}; the models are: ${models().join(', ')}`);
       }
-      return need().demo.load(name);
+      return need().demo.load(name, checkTessellation(name, options));
     },
 
     async loadMesh(mesh) {
@@ -195,6 +196,15 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
 // ---- checks at the boundary ---------------------------------------------------
 // Options are checked by checkOptions (options.ts), the same check the render
 // thread makes; meshes here.
+
+/** The tessellation load() was given: a whole number for a generated shape, or none. */
+function checkTessellation(name: string, options: { tessellation?: number }): number | undefined {
+  const t = options?.tessellation;
+  if (t === undefined) return undefined;
+  if (!SHAPE_NAMES.includes(name)) throw new Error(`load: '${name}' is a model file; only the generated shapes (${SHAPE_NAMES.join(', ')}) take a tessellation`);
+  if (!Number.isInteger(t) || t < 1 || t > 256) throw new Error(`load: tessellation must be a whole number from 1 to 256, not ${JSON.stringify(t)}`);
+  return t;
+}
 
 /** Checks a mesh's types and array lengths; the C++ loader checks the indices. */
 export function checkMesh(mesh: MeshInput): MeshInput {

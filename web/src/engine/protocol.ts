@@ -68,7 +68,7 @@ export interface ReleaseMessage {
 }
 
 export type WorkerCall =
-  | { method: 'load'; args: [name: string] }
+  | { method: 'load'; args: [name: string, tessellation?: number] }
   | { method: 'loadBytes'; args: [bytes: Uint8Array, label: string] }
   | { method: 'loadMesh'; args: [mesh: MeshInput] }
   | { method: 'set'; args: [options: SetOptions] }
@@ -83,7 +83,7 @@ export type WorkerCall =
 
 /** The model a restarted render thread loads again: by name, or the very bytes or mesh. */
 export type ModelSource =
-  | { kind: 'load'; name: string }
+  | { kind: 'load'; name: string; tessellation?: number }
   | { kind: 'loadBytes'; bytes: Uint8Array; label: string }
   | { kind: 'loadMesh'; mesh: MeshInput };
 

@@ -97,8 +97,8 @@ export class Renderer {
     return this.info;
   }
 
-  load(name: string): Promise<LoadResult> {
-    return this.remember(this.call({ method: 'load', args: [name] }, true), { kind: 'load', name });
+  load(name: string, tessellation?: number): Promise<LoadResult> {
+    return this.remember(this.call({ method: 'load', args: [name, tessellation] }, true), { kind: 'load', name, tessellation });
   }
 
   loadBytes(bytes: Uint8Array, label: string): Promise<LoadResult> {

@@ -125,7 +125,7 @@ export class Requests {
     this.loop.begin(version);
     const run =
       message.method === 'load'
-        ? ((name) => () => this.load(name))(message.args[0])
+        ? ((name, tessellation) => () => this.load(name, tessellation))(message.args[0], message.args[1])
         : message.method === 'loadBytes'
           ? ((bytes, label) => async () => this.loadBytes(bytes, label))(message.args[0], message.args[1])
           : ((mesh) => async () => this.loadMesh(mesh))(message.args[0]);
@@ -179,7 +179,7 @@ export class Requests {
     this.restoreOptions(state);
     const model = state.model;
     try {
-      if (model?.kind === 'load') await this.load(model.name);
+      if (model?.kind === 'load') await this.load(model.name, model.tessellation);
       else if (model?.kind === 'loadBytes') this.loadBytes(model.bytes, model.label);
       else if (model?.kind === 'loadMesh') this.loadMesh(model.mesh);
     } catch (error) {
@@ -234,10 +234,10 @@ export class Requests {
 
   // ---- models -----------------------------------------------------------------
 
-  private async load(name: string): Promise<LoadResult> {
+  private async load(name: string, tessellation?: number): Promise<LoadResult> {
     const core = this.core!;
     if (name in SHAPES) {
-      const result = core.loadShape(name, SHAPES[name] || undefined);
+      const result = core.loadShape(name, tessellation ?? (SHAPES[name] || undefined));
       this.modelTexture = false;
       this.refreshTexture();
       return this.withBounds(result);

@@ -6,6 +6,7 @@ import type { InitInfo, LoadResult, MeshInput, Renderer, SetOptions } from '../e
 import { SHAPE_NAMES } from '../engine/models';
 import { formatCount, h } from './dom';
 import { ErrorBox } from './error-box';
+import { BenchmarksView } from './benchmarks/view';
 import { acceptFileDrops } from './file-drop';
 import { OrbitControls } from './orbit-controls';
 import { StatsOverlay } from './overlay';
@@ -23,6 +24,7 @@ export class Demo {
   readonly errors: ErrorBox;
   readonly state: PanelState;
   private readonly viewport: HTMLElement;
+  private readonly modelNames: string[];
   private resizeTimer = 0;
 
   constructor(root: HTMLElement, canvas: HTMLCanvasElement, renderer: Renderer, presenter: Presenter, info: InitInfo) {
@@ -44,6 +46,7 @@ export class Demo {
       ...SHAPE_NAMES.map((name) => ({ name, triangles: info.shapes[name] ?? 0, group: 'Shapes' as const })),
       ...info.models.map((m) => ({ name: m.name, triangles: m.triangles, group: 'Models' as const })),
     ];
+    this.modelNames = models.map((m) => m.name);
     this.panel = new Panel(models, rasters, info.path, {
       model: (name) => void this.load(name).catch(() => {}),
       file: (file) => void this.loadFile(file).catch(() => {}),
@@ -71,6 +74,10 @@ export class Demo {
     );
     this.viewport = h('main', { class: 'viewport' }, h('div', { class: 'stage' }, frame, keys), this.errors.element);
     root.append(h('div', { class: 'app' }, this.viewport, this.panel.element));
+    // The Benchmarks view (ui/benchmarks/), opened from the side panel.
+    const benchmarks = new BenchmarksView(() => this.restorer());
+    this.panel.element.querySelector('footer')!.before(benchmarks.opener);
+    root.append(benchmarks.element);
     acceptFileDrops(frame, (file) => void this.loadFile(file).catch(() => {}));
 
     this.orbit = new OrbitControls(canvas);
@@ -88,8 +95,8 @@ export class Demo {
   }
 
   /** Loads a model by name; on failure the previous model stays. */
-  async load(name: string): Promise<LoadResult> {
-    return this.loaded(name, this.renderer.load(name));
+  async load(name: string, tessellation?: number): Promise<LoadResult> {
+    return this.loaded(name, this.renderer.load(name, tessellation));
   }
 
   async loadMesh(mesh: MeshInput): Promise<LoadResult> {
@@ -118,6 +125,16 @@ export class Demo {
     if (options.camera) this.orbit.setCamera(options.camera);
     this.panel.update(panel);
     return this.send(options);
+  }
+
+  /** A way back to what the page shows now: the model (if it has a name) and the
+   * panel's choices. The Benchmarks view's live run changes both. */
+  restorer(): () => Promise<void> {
+    const { model, shading, raster, zbuffer, cull, debug, size } = this.state;
+    return async () => {
+      if (this.modelNames.includes(model)) await this.load(model).catch(() => {});
+      this.change({ shading, raster, zbuffer, cull, debug, size });
+    };
   }
 
   setContinuous(continuous: boolean): void {

@@ -1,0 +1,153 @@
+// The row measurement that runs in the page, against a stand-in window.easel, and
+// the plans that make its rows.
+import { afterEach, describe, expect, test } from 'vitest';
+import { measureRow, type RowSpec } from '../../web/src/ui/benchmarks/measure.js';
+import { BACKGROUND, PLANS, planRows, rendererNames } from '../../web/src/ui/benchmarks/plan.js';
+
+const BG = BACKGROUND;
+
+/** 2 × 2 pictures as RGBA bytes, from [r, g, b] per pixel. */
+const picture = (...pixels: number[][]) => new Uint8ClampedArray(pixels.flatMap((p) => [...p, 255]));
+
+/** A window.easel that records what it is asked, and shows `pictures[raster]`. */
+function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
+  const log: string[] = [];
+  let raster = '';
+  const easel = {
+    async load(name: string, options?: { tessellation?: number }) {
+      log.push(`load ${name}${options?.tessellation ? ` at ${options.tessellation}` : ''}`);
+    },
+    set(options: { raster?: string; shading?: string }) {
+      raster = options.raster ?? raster;
+      log.push(`set ${options.shading} ${raster}`);
+    },
+    async frame() {},
+    async bench(frames: number) {
+      log.push(`bench ${frames}`);
+      return { medianMs: 4, p95Ms: 5, fps: 250, stages: { raster: 2 }, frames, renderMs: 3 };
+    },
+    stats: () => ({ trianglesIn: 2256, trianglesDrawn: 1054, heapBytes: 2 ** 26, streams: ['position', 'color'] }),
+    async error() {
+      log.push('error');
+      return { coverage: 0.001, maxDiff: 5, meanDiff: 0.1, psnr: 40, depthOrder: -1 };
+    },
+    async pixels() {
+      return { width: 2, height: 2, rgba: pictures[raster] };
+    },
+  };
+  (globalThis as any).window = { easel };
+  return log;
+}
+
+afterEach(() => {
+  delete (globalThis as any).window;
+});
+
+const spec = (fields: Partial<RowSpec> = {}): RowSpec => ({
+  model: 'teapot',
+  load: true,
+  mode: 'gouraud',
+  renderer: 'easel:dda',
+  width: 800,
+  height: 600,
+  background: BG,
+  budgetMs: 100,
+  minFrames: 5,
+  maxFrames: 200,
+  probeFrames: 2,
+  error: true,
+  versusWebgl2: false,
+  ...fields,
+});
+
+describe('measureRow', () => {
+  test('loads, sets the variant, and runs as many frames as fill the budget', async () => {
+    const log = standIn();
+    const row = await measureRow(spec());
+    // The probe's 4 ms a frame: 25 frames fill 100 ms.
+    expect(log).toEqual(['load teapot', 'set gouraud dda', 'bench 2', 'bench 25', 'error']);
+    expect(row).toMatchObject({ model: 'teapot', triangles: 2256, mode: 'gouraud', renderer: 'easel:dda', medianMs: 4, fps: 250, frames: 25, heapBytes: 2 ** 26 });
+    expect(row.error).toEqual({ coverage: 0.001, maxDiff: 5, meanDiff: 0.1, psnr: 40 });
+    expect(row.depthOrder).toBeNull(); // -1: this renderer cannot say which triangle won
+    expect(row.versusWebgl2).toBeNull();
+  });
+
+  test('loads a teapot of the cost-against-work ladder at its tessellation', async () => {
+    const log = standIn();
+    const row = await measureRow(spec({ model: 'teapot-12', tessellation: 12 }));
+    expect(log[0]).toBe('load teapot at 12');
+    expect(row).toMatchObject({ model: 'teapot-12', tessellation: 12 });
+  });
+
+  test('keeps the frame count between its bounds, and loads only when told', async () => {
+    const log = standIn();
+    await measureRow(spec({ load: false, budgetMs: 10_000 }));
+    expect(log).toEqual(['set gouraud dda', 'bench 2', 'bench 200', 'error']);
+    standIn();
+    expect((await measureRow(spec({ budgetMs: 0 }))).frames).toBe(5);
+  });
+
+  test('asks for no reference in wireframe', async () => {
+    const log = standIn();
+    const row = await measureRow(spec({ mode: 'wireframe' }));
+    expect(log).not.toContain('error');
+    expect(row.error).toBeNull();
+  });
+
+  test('measures against the WebGL2 picture with the reference error definitions', async () => {
+    standIn({
+      dda: picture(BG, BG, [200, 0, 0], [10, 10, 10]),
+      // Pixel 1 is covered in this picture only (one off the background in blue);
+      // pixel 3 differs by 2 in red.
+      webgl2: picture(BG, [BG[0], BG[1], BG[2] + 1], [200, 0, 0], [12, 10, 10]),
+    });
+    const { versusWebgl2 } = await measureRow(spec({ versusWebgl2: true }));
+    expect(versusWebgl2!.coverage).toBe(0.25);
+    expect(versusWebgl2!.maxDiff).toBe(2);
+    expect(versusWebgl2!.meanDiff).toBe(3 / 12);
+    expect(versusWebgl2!.psnr).toBeCloseTo(10 * Math.log10((255 * 255) / (5 / 12)), 10);
+  });
+
+  test('gives equal pictures an infinite PSNR, and WebGL2 no figures against itself', async () => {
+    const same = picture(BG, [1, 2, 3], BG, BG);
+    standIn({ halfspace: same, webgl2: same });
+    expect((await measureRow(spec({ renderer: 'easel:halfspace', versusWebgl2: true }))).versusWebgl2).toEqual({ coverage: 0, maxDiff: 0, meanDiff: 0, psnr: Infinity });
+    const log = standIn({ webgl2: same });
+    expect((await measureRow(spec({ renderer: 'webgl2', versusWebgl2: true }))).versusWebgl2).toBeNull();
+    expect(log.filter((l) => l.startsWith('set'))).toEqual(['set gouraud webgl2']);
+  });
+});
+
+describe('plans', () => {
+  const models = ['teapot', 'spot', 'bunny', 'dragon-11k', 'dragon-48k', 'dragon-202k', 'dragon'];
+  const renderers = ['easel:halfspace', 'easel:dda', 'canvas2d', 'webgl2'];
+
+  test('name the renderers: the pipeline variants, then the browser APIs', () => {
+    expect(rendererNames(['dda', 'halfspace', 'webgl2', 'canvas2d'])).toEqual(['easel:dda', 'easel:halfspace', 'canvas2d', 'webgl2']);
+  });
+
+  test('load each model once, on its first row', () => {
+    const { rows } = planRows(PLANS.quick, { renderers, models });
+    const loads = rows.filter((r) => r.load).map((r) => r.model);
+    expect(loads).toEqual([...new Set(rows.map((r) => r.model))]);
+    expect(rows.every((r) => r.versusWebgl2 && r.error && r.width === 800 && r.height === 600)).toBe(true);
+    expect(rows.filter((r) => r.tessellation).map((r) => r.model)).toContain('teapot-12');
+  });
+
+  test('cover every renderer on the models of the paper, and the whole dragon in the full set', () => {
+    const { rows } = planRows(PLANS.full, { renderers, models });
+    for (const model of ['teapot', 'spot', 'bunny', 'dragon']) {
+      for (const renderer of renderers) expect(rows.some((r) => r.model === model && r.renderer === renderer && r.mode === 'gouraud'), `${model} ${renderer}`).toBe(true);
+    }
+    expect(rows.filter((r) => r.mode === 'textured').map((r) => r.model)).toEqual(renderers.map(() => 'spot'));
+  });
+
+  test('leave out what the page lacks, and keep a plan to its own renderers', () => {
+    const { rows, missing } = planRows(PLANS.tiny, { renderers: ['easel:halfspace', 'canvas2d'], models: ['spot'] });
+    expect(rows).toEqual([]);
+    expect(missing).toEqual(['teapot']);
+    const tiny = planRows(PLANS.tiny, { renderers, models }).rows;
+    expect(tiny.map((r) => `${r.renderer} ${r.load}`)).toEqual(['easel:halfspace true', 'canvas2d false']);
+    expect(tiny.every((r) => r.versusWebgl2)).toBe(true);
+  });
+});

@@ -1,0 +1,40 @@
+// How the benchmark's figures are written, in latest.md and in the page alike.
+
+const counts = new Intl.NumberFormat('en-US');
+
+/** 871414 → "871,414". */
+export const count = (n) => counts.format(n);
+
+/** Frames per second: three significant figures, at most one decimal. */
+export const fps = (n) => (n >= 100 ? n.toFixed(0) : n.toFixed(1));
+
+/** Milliseconds: two decimals below 10, one above. */
+export const ms = (n) => (n >= 10 ? n.toFixed(1) : n.toFixed(2));
+
+/** A share as a percentage, two significant figures below 1%: 0.00012 → "0.012%". */
+export function percent(share) {
+  const p = share * 100;
+  return `${p >= 1 ? p.toFixed(1) : +p.toPrecision(2)}%`;
+}
+
+/** A mean colour difference (0 to 255). */
+export const diff = (n) => (n === 0 ? '0' : n >= 1 ? n.toFixed(2) : n.toPrecision(2));
+
+/** PSNR in dB; equal pictures have none (Infinity, or null from JSON). */
+export const psnr = (db) => (db === null || db === Infinity ? '∞' : db.toFixed(1));
+
+/** Bytes in MiB. */
+export const mib = (bytes) => `${(bytes / 2 ** 20).toFixed(0)} MiB`;
+
+/** "gouraud" → "Gouraud". */
+export const capitalized = (word) => word[0].toUpperCase() + word.slice(1);
+
+/** "Chromium 156 (headless)" from a user agent string. */
+export function browserName(userAgent) {
+  const chrome = /(Headless)?Chrome\/(\d+)/.exec(userAgent);
+  if (chrome) return `Chromium ${chrome[2]}${chrome[1] ? ' (headless)' : ''}`;
+  const firefox = /Firefox\/(\d+)/.exec(userAgent);
+  if (firefox) return `Firefox ${firefox[1]}`;
+  const safari = /Version\/(\d+)[\d.]* Safari/.exec(userAgent);
+  return safari ? `Safari ${safari[1]}` : userAgent;
+}

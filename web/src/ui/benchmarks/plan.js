@@ -1,0 +1,102 @@
+// What the benchmark measures: which models, in which modes, with which renderers,
+// and for how long. The same plans drive `npm run bench` (full or --quick) and the
+// Benchmarks view's live run in a visitor's browser.
+
+export const SIZE = { width: 800, height: 600 };
+
+/** The clear colour every row asks for, so that "covered" means "not this colour". */
+export const BACKGROUND = [32, 36, 42];
+
+const MODES = ['wireframe', 'flat', 'gouraud', 'phong'];
+
+/** The teapot at other tessellations (6 is the paper's 2,256 triangles): the
+ * teapot's side of "cost against work". */
+const teapots = (tessellations) => tessellations.map((n) => ({ model: `teapot-${n}`, tessellation: n, modes: ['gouraud'] }));
+
+/** @type {Record<string, import('./plan').Plan>} */
+export const PLANS = {
+  // Every mode on the paper's models, Gouraud over the dragon ladder and the teapot
+  // tessellations, every renderer throughout: under ten minutes on 2 cores.
+  full: {
+    frames: { budgetMs: 2000, min: 10, max: 300, probe: 3 },
+    models: [
+      { model: 'teapot', modes: MODES },
+      { model: 'spot', modes: [...MODES, 'textured'] },
+      { model: 'bunny', modes: MODES },
+      { model: 'dragon-11k', modes: ['gouraud'] },
+      { model: 'dragon-48k', modes: ['gouraud'] },
+      { model: 'dragon-202k', modes: ['gouraud'] },
+      { model: 'dragon', modes: MODES },
+      ...teapots([3, 12, 24, 48, 96]),
+    ],
+  },
+  // The same questions on small models, in about a minute: for CI and the page.
+  quick: {
+    frames: { budgetMs: 600, min: 10, max: 120, probe: 2 },
+    models: [
+      { model: 'teapot', modes: ['flat', 'gouraud', 'phong'] },
+      { model: 'spot', modes: ['gouraud', 'textured'] },
+      { model: 'bunny', modes: ['gouraud'] },
+      { model: 'dragon-11k', modes: ['gouraud'] },
+      { model: 'dragon-48k', modes: ['gouraud'] },
+      ...teapots([3, 12, 24]),
+    ],
+  },
+  // Two rows in seconds: enough to see that the view measures and draws.
+  tiny: {
+    frames: { budgetMs: 0, min: 3, max: 3, probe: 1 },
+    renderers: ['easel:halfspace', 'canvas2d'],
+    models: [{ model: 'teapot', modes: ['gouraud'] }],
+  },
+};
+
+/** Renderer names for the raster variants: `easel:<variant>` for the pipeline's
+ * own, then the browser's Canvas 2D and WebGL2 under their names. */
+export function rendererNames(variants) {
+  const browser = ['canvas2d', 'webgl2'];
+  return [...variants.filter((v) => !browser.includes(v)).map((v) => `easel:${v}`), ...browser.filter((v) => variants.includes(v))];
+}
+
+/** The renderers of these rows, in the order they first appear. */
+export const renderersOf = (rows) => [...new Set(rows.map((r) => r.renderer))];
+
+/**
+ * The plan as rows to measure, in order, each loading its model when it is the
+ * first of it. Models this deployment lacks are left out and named in `missing`.
+ * @param {import('./plan').Plan} plan
+ * @param {{ renderers: string[], models: string[] }} available
+ * @returns {{ rows: import('./measure').RowSpec[], missing: string[] }}
+ */
+export function planRows(plan, available) {
+  const renderers = plan.renderers ? available.renderers.filter((r) => plan.renderers.includes(r)) : available.renderers;
+  const versusWebgl2 = available.renderers.includes('webgl2');
+  const { budgetMs, min, max, probe } = plan.frames;
+  const rows = [];
+  const missing = [];
+  for (const { model, tessellation, modes } of plan.models) {
+    if (!available.models.includes(tessellation ? 'teapot' : model)) {
+      missing.push(model);
+      continue;
+    }
+    for (const mode of modes) {
+      for (const renderer of renderers) {
+        rows.push({
+          model,
+          ...(tessellation ? { tessellation } : {}),
+          load: rows.length === 0 || rows[rows.length - 1].model !== model,
+          mode,
+          renderer,
+          ...SIZE,
+          background: BACKGROUND,
+          budgetMs,
+          minFrames: min,
+          maxFrames: max,
+          probeFrames: probe,
+          error: true,
+          versusWebgl2,
+        });
+      }
+    }
+  }
+  return { rows, missing };
+}

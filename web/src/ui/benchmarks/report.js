@@ -1,0 +1,196 @@
+// latest.md: the benchmark's results as Markdown. The paper's Table 1 beside ours,
+// speed against error for every renderer, cost against work, memory per scene,
+// then the hard cases, raster by raster.
+import { LADDER_MODE, costFits, ladderOf } from './fit.js';
+import * as f from './format.js';
+import { renderersOf } from './plan.js';
+import { SPEED_ERROR_MODE } from './plots.js';
+
+/** The paper's Table 1 (Java on a 2.6 GHz Xeon Mac), and our model for each row. */
+export const PAPER_TABLE = [
+  { name: 'Teapot', triangles: 2256, fps: 42.7, model: 'teapot' },
+  { name: 'X-Wing', triangles: 6124, fps: 36.5, model: 'spot', standIn: 'Spot' },
+  { name: 'Bunny', triangles: 69451, fps: 11.3, model: 'bunny' },
+  { name: 'Dragon', triangles: 871414, fps: 1.4, model: 'dragon' },
+];
+
+/** The mode of our side of Table 1. */
+const TABLE_MODE = 'gouraud';
+
+const NONE = '—';
+
+/** A Markdown table: a header row, the alignment row, then the rows. */
+export function table(header, rows, align = header.map((_, i) => (i ? 'right' : 'left'))) {
+  const line = (cells) => `| ${cells.map((c) => String(c).replace(/\|/g, '\\|')).join(' | ')} |`;
+  return [line(header), line(align.map((a) => (a === 'right' ? '---:' : '---'))), ...rows.map(line)].join('\n');
+}
+
+const find = (rows, model, mode, renderer) => rows.find((r) => r.model === model && r.mode === mode && r.renderer === renderer);
+
+function heading(result) {
+  const set = result.plan === 'full' ? 'the full set (`npm run bench`)' : `the ${result.plan} set (\`npm run bench -- --${result.plan}\`)`;
+  const when = result.date ? `${result.date.slice(0, 10)}, ` : '';
+  const took = result.elapsedS ? ` in ${Math.round(result.elapsedS)} s` : '';
+  return `# Speed against error
+
+Measured ${when}in ${f.browserName(result.browser)} on ${result.cores} cores at ${result.width} × ${result.height}${result.isolated ? ', cross-origin isolated' : ''}: ${set}, ${result.rows.length} rows${took}.
+Frame times are medians (and 95th percentiles) over back-to-back frames after a warm-up, presenting included.
+Errors are against the exact reference renderer (\`wasm/src/reference/\`) and, for information, against WebGL2's picture of the same frame:
+coverage is the share of pixels covered in one picture and not in the other; colour differences are per channel, 0 to 255; PSNR is ∞ for equal pictures.
+The machine is shared, so figures compare within one run.`;
+}
+
+function paperTable(rows) {
+  const renderers = renderersOf(rows);
+  const body = PAPER_TABLE.map((p) => {
+    const ours = rows.find((r) => r.model === p.model);
+    const name = p.standIn ? `${p.name} (paper) / ${p.standIn} (here)` : p.name;
+    const triangles = p.standIn ? `${f.count(p.triangles)} / ${ours ? f.count(ours.triangles) : NONE}` : f.count(p.triangles);
+    const cells = renderers.map((renderer) => {
+      const row = find(rows, p.model, TABLE_MODE, renderer);
+      return row ? f.fps(row.fps) : NONE;
+    });
+    return [name, triangles, f.fps(p.fps), ...cells];
+  });
+  return `## Table 1: the paper's beside ours
+
+Frames per second. The paper's: Java on a 2.6 GHz Xeon Mac; ours: ${f.capitalized(TABLE_MODE)} shading with a z-buffer, in this browser (${NONE}: not in this run).
+
+${table(['model', 'triangles', 'paper', ...renderers], body)}`;
+}
+
+function errorCells(e) {
+  return e ? [f.percent(e.coverage), String(e.maxDiff), f.diff(e.meanDiff), f.psnr(e.psnr)] : [NONE, NONE, NONE, NONE];
+}
+
+const SPEED_HEADER = ['model', 'triangles', 'mode', 'fps', 'median ms', 'p95 ms', 'coverage', 'max diff', 'mean diff', 'PSNR dB', 'depth order',
+  'vs WebGL2 coverage', 'vs WebGL2 mean diff', 'vs WebGL2 PSNR dB'];
+
+function speedAgainstError(rows) {
+  const sections = renderersOf(rows).map((renderer) => {
+    const body = rows
+      .filter((r) => r.renderer === renderer && r.tessellation === undefined)
+      .map((r) => [
+        r.model,
+        f.count(r.triangles),
+        r.mode,
+        f.fps(r.fps),
+        f.ms(r.medianMs),
+        f.ms(r.p95Ms),
+        ...errorCells(r.error),
+        r.depthOrder === null ? NONE : f.count(r.depthOrder),
+        ...(r.versusWebgl2 ? [f.percent(r.versusWebgl2.coverage), f.diff(r.versusWebgl2.meanDiff), f.psnr(r.versusWebgl2.psnr)] : [NONE, NONE, NONE]),
+      ]);
+    return `### ${renderer}
+
+${table(SPEED_HEADER, body, SPEED_HEADER.map((_, i) => (i === 0 || i === 2 ? 'left' : 'right')))}`;
+  });
+  return `## Speed against error, renderer by renderer
+
+![Speed against error](speed-error.svg)
+
+The plot shows ${f.capitalized(SPEED_ERROR_MODE)}; the tables every mode. Wireframe has no reference picture: its error is against WebGL2 only.
+Depth order counts the pixels where a triangle the reference hides was kept in front (${NONE} where the renderer cannot say which triangle won a pixel).
+
+${sections.join('\n\n')}`;
+}
+
+function costAgainstWork(rows) {
+  const fits = costFits(rows);
+  if (!fits.length) return `## Cost against work\n\nNot in this run: it needs two or more models of a ladder in ${LADDER_MODE}.`;
+  const renderers = renderersOf(fits);
+  const ladders = [...new Set(fits.map((fit) => fit.ladder))];
+  const slopes = renderers.map((renderer) => [
+    renderer,
+    ...ladders.flatMap((ladder) => {
+      const fit = fits.find((x) => x.renderer === renderer && x.ladder === ladder);
+      return fit ? [fit.usPerKTriangles.toFixed(1), f.ms(fit.interceptMs)] : [NONE, NONE];
+    }),
+  ]);
+  const ladderRows = rows.filter((r) => r.mode === LADDER_MODE && ladderOf(r.model));
+  const byLadder = (a, b) => ladders.indexOf(ladderOf(a[0])) - ladders.indexOf(ladderOf(b[0])) || a[1] - b[1];
+  const models = [...new Map(ladderRows.map((r) => [r.model, r.triangles])).entries()].sort(byLadder);
+  const times = models.map(([model, triangles]) => [model, f.count(triangles), ...renderers.map((renderer) => {
+    const row = find(ladderRows, model, LADDER_MODE, renderer);
+    return row ? f.ms(row.medianMs) : NONE;
+  })]);
+  return `## Cost against work
+
+![Frame time against triangles](time-triangles.svg)
+
+Median frame time against triangles, ${f.capitalized(LADDER_MODE)} with a z-buffer, over the dragon ladder (decimated to the whole) and the teapot's tessellations (teapot-N: N × N quads a patch; the teapot is 6).
+The slope of the least-squares line is the cost of a thousand more triangles; the intercept, roughly, the cost of the frame itself.
+
+${table(['renderer', ...ladders.flatMap((l) => [`${l}: µs per 1k triangles`, `${l}: intercept ms`])], slopes)}
+
+${table(['model', 'triangles', ...renderers.map((r) => `${r} ms`)], times)}`;
+}
+
+function memory(rows) {
+  const models = [...new Set(rows.map((r) => r.model))].map((model) => {
+    const mine = rows.filter((r) => r.model === model);
+    const heaps = mine.map((r) => r.heapBytes);
+    return [model, f.count(mine[0].triangles), f.mib(Math.min(...heaps)), f.mib(Math.max(...heaps))];
+  });
+  const streams = new Map();
+  for (const r of rows) {
+    const key = `${r.mode}|${r.streams.join(', ')}`;
+    const group = streams.get(key) ?? { mode: r.mode, streams: r.streams.join(', '), renderers: new Set(), models: new Set() };
+    group.renderers.add(r.renderer);
+    group.models.add(r.model);
+    streams.set(key, group);
+  }
+  const streamRows = [...streams.values()].map((g) => [g.mode, g.streams, [...g.renderers].join(', '), [...g.models].join(', ')]);
+  return `## Memory per scene
+
+The module's memory (\`easel.stats().heapBytes\`), which grows and never shrinks: each model is measured in a fresh page, so the first figure is the scene's own (the module starts at 64 MiB), the second what it reached with the exact reference's pictures.
+Then the streams the pipeline allocated, which depend on the mode and the renderer.
+
+${table(['model', 'triangles', 'heap, the scene', 'heap, with the reference'], models)}
+
+${table(['mode', 'streams', 'renderers', 'models'], streamRows, ['left', 'left', 'left', 'left'])}`;
+}
+
+/** A hard case's figures, "name value; ...". An infinite PSNR is null once through JSON. */
+function figures(hardCase) {
+  const infinite = (key, value) => value === Infinity || (value === null && key === 'psnr');
+  const written = (key, value) => (infinite(key, value) ? '∞' : value === null ? NONE : typeof value === 'number' ? +value.toPrecision(4) : value);
+  return Object.entries(hardCase)
+    .filter(([key]) => !['case', 'raster', 'invariant', 'holds'].includes(key))
+    .map(([key, value]) => `${key} ${written(key, value)}`)
+    .join('; ');
+}
+
+function hardCases(cases) {
+  if (!cases?.length) return '## Hard cases\n\nNot in this run.';
+  const rasters = [...new Set(cases.map((c) => c.raster))];
+  const sections = rasters.map((raster) => {
+    const mine = cases.filter((c) => c.raster === raster);
+    const held = mine.filter((c) => c.holds).length;
+    const body = mine.map((c) => [c.case, c.invariant, c.holds ? 'holds' : '**fails**', figures(c)]);
+    return `### ${raster}: ${held} of ${mine.length} hold
+
+${table(['case', 'invariant', 'result', 'figures'], body, ['left', 'left', 'left', 'left'])}`;
+  });
+  return `## Hard cases, raster by raster
+
+Each case is a scene with the invariant it must keep (a case that fails is a finding).
+
+${sections.join('\n\n')}`;
+}
+
+function notMeasured(result) {
+  const lines = [
+    ...(result.missing ?? []).map((model) => `- ${model}: not in this deployment`),
+    ...(result.failures ?? []).map((x) => `- ${x.what}: ${x.message}`),
+  ];
+  return lines.length ? `## Not measured\n\n${lines.join('\n')}` : '';
+}
+
+/** The whole report. */
+export function markdownReport(result) {
+  const rows = result.rows;
+  return `${[heading(result), paperTable(rows), speedAgainstError(rows), costAgainstWork(rows), memory(rows), hardCases(result.hardCases), notMeasured(result)]
+    .filter(Boolean)
+    .join('\n\n')}\n`;
+}
