@@ -80,8 +80,8 @@ export async function withBenchPage({ port, viewport }, measure) {
 }
 
 /** Writes a result file under bench/results/ and says so, with the browser it ran in. */
-export function writeResult(name, environment, result) {
-  fs.mkdirSync(path.join(root, 'bench/results'), { recursive: true });
-  fs.writeFileSync(path.join(root, 'bench/results', name), JSON.stringify(result, null, 2));
-  console.log(`bench: ${environment.browser.match(/Chrome\/[\d.]+/)?.[0]}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}; wrote bench/results/${name}`);
+export function writeResult(name, environment, result, dir = path.join(root, 'bench/results')) {
+  fs.mkdirSync(dir, { recursive: true });
+  fs.writeFileSync(path.join(dir, name), JSON.stringify(result, null, 2));
+  console.log(`bench: ${environment.browser.match(/Chrome\/[\d.]+/)?.[0]}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}; wrote ${path.relative(root, path.join(dir, name))}`);
 }

@@ -9,6 +9,7 @@
 //   npm run bench -- --quick            a reduced set in under two minutes, for CI
 //   npm run bench -- --models teapot,spot --renderers easel:halfspace,webgl2
 //   npm run bench -- --plan tiny        two rows, in seconds: checks the benchmark itself
+//   npm run bench -- --out <dir>        results there instead, and not shown in the page
 //
 // Writes bench/results/latest.json, latest.md, speed-error.svg and
 // time-triangles.svg, and copies the JSON and the plots to web/public/bench/ for the
@@ -32,6 +33,7 @@ const only = (name) => option(name, '').split(',').filter(Boolean);
 const onlyModels = only('models');
 const onlyRenderers = only('renderers');
 const port = Number(option('port', 4274)); // not 4190: fetch refuses that port (sieve)
+const out = option('out', '');
 
 /** The plan, narrowed to the models and renderers asked for on the command line. */
 function chosenPlan() {
@@ -81,14 +83,15 @@ async function measureRows(reopen, specs) {
 }
 
 function writeOutputs(result, environment) {
-  writeResult('latest.json', environment, result);
-  const results = path.join(root, 'bench/results');
+  const results = out ? path.resolve(out) : path.join(root, 'bench/results');
+  writeResult('latest.json', environment, result, results);
   const files = {
     'latest.md': markdownReport(result),
     'speed-error.svg': speedErrorPlot(result.rows),
     'time-triangles.svg': timeTrianglesPlot(result.rows),
   };
   for (const [name, text] of Object.entries(files)) fs.writeFileSync(path.join(results, name), text);
+  if (out) return;
   // The demo's Benchmarks view fetches these (./bench/ in the page).
   const page = path.join(root, 'web/public/bench');
   fs.mkdirSync(page, { recursive: true });
