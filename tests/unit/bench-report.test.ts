@@ -80,6 +80,7 @@ describe('the report', () => {
     const memory = section(md, 'Memory per scene');
     expect(memory).toContain('| teapot | 2,256 | 64 MiB | 64 MiB |');
     expect(memory).toContain('| wireframe | position, color | easel:halfspace | teapot |');
+    expect(memory).toContain('| teapot | gouraud | position, normal, color, depth | 3.50 MiB |');
   });
 
   test('groups the hard cases by raster, failures marked', () => {

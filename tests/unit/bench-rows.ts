@@ -14,6 +14,7 @@ export function row(fields: Partial<Row> & Pick<Row, 'model' | 'renderer'>): Row
     depthOrder: 0,
     versusWebgl2: null,
     streams: ['position', 'normal', 'color', 'depth'],
+    streamBytes: 3.5 * 2 ** 20,
     trianglesDrawn: 500,
     frames: 100,
     renderMs: 8,

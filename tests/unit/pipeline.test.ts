@@ -255,6 +255,23 @@ describe('streams', () => {
     expect(core.depth()).toBeNull();
   });
 
+  it('says what the streams and buffers hold, in bytes', () => {
+    core.loadShape('sphere');
+    const V = core.module._easel_mesh_vertex_count(), pixels = 64 * 48;
+    core.set({ width: 64, height: 48, shading: 'flat', zbuffer: true, camera: { eye: [0, 0, 4], target: [0, 0, 0] } });
+    core.render();
+    const flat = core.stats().streamBytes;
+    expect(flat).toBeGreaterThanOrEqual(3 * 4 * pixels + 2 * 12 * V); // two colour buffers, depth; positions in list and frame
+    core.set({ shading: 'gouraud' });
+    core.render();
+    const gouraud = core.stats().streamBytes;
+    expect(gouraud).toBeGreaterThan(flat); // normals and vertex colours
+    core.set({ debug: 'overdraw' });
+    core.render();
+    expect(gouraud - core.stats().streamBytes).toBe((4 - 2) * pixels); // no float depth, a 16-bit count a pixel
+    core.set({ debug: 'none' });
+  });
+
   it('allocates nothing per frame once a scene is steady', () => {
     core.loadShape('teapot', 6);
     for (const shading of ['flat', 'gouraud', 'phong', 'textured', 'bump', 'wireframe'] as const) {

@@ -377,6 +377,7 @@ EXPORT uint32_t easel_stat_triangles_drawn() { return g_pipeline.stats().triangl
 EXPORT double easel_stat_pixels_written() { return g_pipeline.stats().pixelsWritten; }
 EXPORT uint32_t easel_stat_allocations() { return g_pipeline.stats().allocations; }
 EXPORT uint32_t easel_stat_streams() { return g_pipeline.stats().streams; }
+EXPORT double easel_stat_stream_bytes() { return g_pipeline.stats().streamBytes; }
 EXPORT double easel_heap_bytes() {
 #ifdef __EMSCRIPTEN__
   return double(__builtin_wasm_memory_size(0)) * 65536.0;

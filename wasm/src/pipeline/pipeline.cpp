@@ -126,6 +126,20 @@ void Pipeline::runStage(Stage stage) {
   }
 }
 
+// The memory a scene costs beyond the module's own: the capacity of every stream
+// and buffer, which stays from frame to frame (the streams keep theirs).
+size_t Pipeline::streamBytes() const {
+  size_t n = 0;
+  auto add = [&n](const auto&... s) { ((n += s.capacity() * sizeof(*s.data())), ...); };
+  const Frame& f = frame_;
+  const TriangleList& l = list_;
+  add(l.positions, l.normals, l.colors, l.uvs, l.tangents, l.indices);
+  add(f.position, f.normal, f.color, f.uv, f.tangent, f.faceColor, f.visible, f.sortKeys);
+  add(f.screenXY, f.screenZ, f.screenInvW, f.drawTris, f.drawIds, f.lines, f.clip);
+  add(color_[0], color_[1], depth_, overdraw_);
+  return n;
+}
+
 void Pipeline::endFrame() {
   if (outside_) resolve_overdraw(frame_);
   stats_.trianglesIn = frame_.trianglesIn;
@@ -133,6 +147,7 @@ void Pipeline::endFrame() {
   stats_.trianglesDrawn = outside_ ? frame_.trianglesIn : uint32_t(frame_.drawIds.size());
   stats_.pixelsWritten = double(frame_.pixelsWritten);
   stats_.streams = frame_.streams;
+  stats_.streamBytes = double(streamBytes());
   stats_.allocations = uint32_t(allocation_count() - allocationsAtBegin_);
 }
 

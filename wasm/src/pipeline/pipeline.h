@@ -14,6 +14,7 @@ struct FrameStats {
   double pixelsWritten = 0;
   uint32_t allocations = 0;  // heap allocations during the last frame
   uint32_t streams = 0;      // StreamBit set that existed in the last frame
+  double streamBytes = 0;    // what the list, the frame's streams and the framebuffers hold
 };
 
 class Pipeline {
@@ -41,6 +42,7 @@ class Pipeline {
 
  private:
   void prepare(uint32_t streams);
+  size_t streamBytes() const;
   void fillStreams(uint32_t streams);
   void sizeTargets(uint32_t streams);
 

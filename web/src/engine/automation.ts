@@ -69,6 +69,7 @@ const EMPTY_STATS: FrameStats = {
   pixelsWritten: 0,
   allocationsLastFrame: 0,
   heapBytes: 0,
+  streamBytes: 0,
   streams: [],
 };
 

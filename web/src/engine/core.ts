@@ -32,6 +32,8 @@ export interface Stats {
   pixelsWritten: number;
   allocationsLastFrame: number;
   heapBytes: number;
+  /** Bytes the list, the frame's streams and the framebuffers hold (their capacity). */
+  streamBytes: number;
   streams: string[];
 }
 
@@ -59,7 +61,7 @@ export class EaselCore {
   private rasterName = 'halfspace';
   private debugName: DebugView = 'none';
   private scratch = 0; // 64 bytes of heap for passing small arrays
-  private readonly lastStats: Stats = { trianglesIn: 0, trianglesDrawn: 0, pixelsWritten: 0, allocationsLastFrame: 0, heapBytes: 0, streams: [] };
+  private readonly lastStats: Stats = { trianglesIn: 0, trianglesDrawn: 0, pixelsWritten: 0, allocationsLastFrame: 0, heapBytes: 0, streamBytes: 0, streams: [] };
   private streamBits = 0;
 
   constructor(module: Module) {
@@ -308,6 +310,7 @@ export class EaselCore {
     s.pixelsWritten = m._easel_stat_pixels_written();
     s.allocationsLastFrame = m._easel_stat_allocations();
     s.heapBytes = m._easel_heap_bytes();
+    s.streamBytes = m._easel_stat_stream_bytes();
     return s;
   }
 

@@ -5,5 +5,6 @@ export function percent(share: number): string;
 export function diff(n: number): string;
 export function psnr(db: number | null): string;
 export function mib(bytes: number): string;
+export function mib2(bytes: number): string;
 export function browserName(userAgent: string): string;
 export function capitalized(word: string): string;

@@ -26,6 +26,9 @@ export const psnr = (db) => (db === null || db === Infinity ? '∞' : db.toFixed
 /** Bytes in MiB. */
 export const mib = (bytes) => `${(bytes / 2 ** 20).toFixed(0)} MiB`;
 
+/** Bytes in MiB with two decimals, for the smaller sums. */
+export const mib2 = (bytes) => `${(bytes / 2 ** 20).toFixed(2)} MiB`;
+
 /** "gouraud" → "Gouraud". */
 export const capitalized = (word) => word[0].toUpperCase() + word.slice(1);
 

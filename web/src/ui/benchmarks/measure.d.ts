@@ -47,6 +47,8 @@ export interface Row {
   depthOrder: number | null;
   versusWebgl2: PictureError | null;
   streams: string[];
+  /** What the list, the frame's streams and the framebuffers hold, in bytes. */
+  streamBytes: number;
   trianglesDrawn: number;
   frames: number;
   renderMs: number;

@@ -90,6 +90,7 @@ export async function measureRow(spec) {
     depthOrder: measured && measured.depthOrder >= 0 ? measured.depthOrder : null, // -1: the renderer cannot say
     versusWebgl2: versus,
     streams: stats.streams,
+    streamBytes: stats.streamBytes,
     trianglesDrawn: stats.trianglesDrawn,
     frames: timing.frames,
     renderMs: timing.renderMs,

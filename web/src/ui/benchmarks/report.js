@@ -18,6 +18,7 @@ export const PAPER_TABLE = [
 const TABLE_MODE = 'gouraud';
 
 const NONE = '—';
+const HALFSPACE = 'easel:halfspace'; // the exact variant: its streams are what the scene needs
 
 /** A Markdown table: a header row, the alignment row, then the rows. */
 export function table(header, rows, align = header.map((_, i) => (i ? 'right' : 'left'))) {
@@ -135,20 +136,24 @@ function memory(rows) {
   const streams = new Map();
   for (const r of rows) {
     const key = `${r.mode}|${r.streams.join(', ')}`;
-    const group = streams.get(key) ?? { mode: r.mode, streams: r.streams.join(', '), renderers: new Set(), models: new Set() };
+    const group = streams.get(key) ?? { mode: r.mode, streams: r.streams.join(', '), renderers: new Set(), models: new Set(), bytes: new Map() };
+    if (r.streamBytes !== undefined && r.renderer === HALFSPACE) group.bytes.set(r.model, r.streamBytes);
     group.renderers.add(r.renderer);
     group.models.add(r.model);
     streams.set(key, group);
   }
   const streamRows = [...streams.values()].map((g) => [g.mode, g.streams, [...g.renderers].join(', '), [...g.models].join(', ')]);
+  const sizes = [...streams.values()].flatMap((g) => [...g.bytes].map(([model, bytes]) => [model, g.mode, g.streams, f.mib2(bytes)]));
   return `## Memory per scene
 
 The module's memory (\`easel.stats().heapBytes\`), which grows and never shrinks: each model is measured in a fresh page, so the first figure is the scene's own (the module starts at 64 MiB), the second what it reached with the exact reference's pictures.
-Then the streams the pipeline allocated, which depend on the mode and the renderer.
+Then the streams the pipeline allocated, which depend on the mode and the renderer, and what they hold for the ${HALFSPACE} rows (\`stats().streamBytes\`: the triangle list, the frame's streams and the framebuffers).
 
 ${table(['model', 'triangles', 'heap, the scene', 'heap, with the reference'], models)}
 
-${table(['mode', 'streams', 'renderers', 'models'], streamRows, ['left', 'left', 'left', 'left'])}`;
+${table(['mode', 'streams', 'renderers', 'models'], streamRows, ['left', 'left', 'left', 'left'])}
+
+${table(['model', 'mode', 'streams', 'bytes'], sizes, ['left', 'left', 'left', 'right'])}`;
 }
 
 /** A hard case's figures, "name value; ...". An infinite PSNR is null once through JSON. */
