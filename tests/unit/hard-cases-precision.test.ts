@@ -82,7 +82,7 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
 // ---- 8: far from the origin --------------------------------------------------
 
 describe('8. an object 10^6 units from the origin, the camera beside it', () => {
-  let far8 = { jump: Infinity, error: Infinity };
+  let far8 = { error: Infinity };
   const camera = (dz: number) => ({ eye: [1e6 + 2, 1e6 + 1.5, 2.5 + dz], target: [1e6, 1e6, 0], near: 0.5, far: 20 });
   /** Pipeline and reference screen positions of the list's vertices, for camera height dz. */
   function positions(dz: number) {
@@ -109,24 +109,20 @@ describe('8. an object 10^6 units from the origin, the camera beside it', () => 
       }
       last = next;
     }
-    far8 = { jump: worstJump, error: worstError };
+    far8 = { error: worstError };
     expect(refMotion).toBeLessThan(0.02); // the reference moves smoothly
-    // The positions come from the view stage, which both variants share. Asserted in
-    // the case below once the pipeline keeps it; reported here.
+    // The positions come from the view stage, which both variants share.
     drawScene({ width: 200, height: 150, cull: true, camera: camera(0) });
     const positionFigures = { jumpPx: Number(worstJump.toFixed(2)), offPx: Number(worstError.toFixed(2)), referenceStepPx: Number(refMotion.toFixed(4)) };
-    eachRaster('8 at 10^6', 'vertex positions within a pixel of the reference, and no jump of a pixel between frames under tiny camera moves',
-               measure, (m) => ({ ...errorFigures(m.error), ...positionFigures }), () => {
-                 expect(worstJump).toBeLessThan(1);
-                 expect(worstError).toBeLessThan(1);
-               }, false);
+    eachRaster('8 at 10^6', 'no jump of a pixel between frames under tiny camera moves',
+               measure, (m) => ({ ...errorFigures(m.error), ...positionFigures }), () => expect(worstJump).toBeLessThan(1));
   });
 
-  // Finding: the view stage works in float at world coordinates ~1e6, where a
-  // float's step is 1/16 of a unit: each vertex lands up to ~1/32 unit off (about
-  // 1.5 pixels here) and jumps by as much between frames whose camera barely moved.
-  it.fails('vertex positions within a pixel of the reference, and no jump between frames (known finding)', () => {
-    expect(far8.jump).toBeLessThan(1);
+  // Finding: the world stage leaves world positions in float, and at 10^6 a float's
+  // step is 1/16 of a unit: each vertex sits up to 1/32 unit (about 1.7 pixels here)
+  // from where the reference, in double, puts it. It sits there steadily: the view
+  // stage turns R (p - eye), which keeps every frame's rounding the same.
+  it.fails('vertex positions within a pixel of the reference (known finding)', () => {
     expect(far8.error).toBeLessThan(1);
   });
 });

@@ -19,6 +19,24 @@ inline void transform_points(const float* in, float* out, uint32_t first, uint32
   }
 }
 
+// p = R * (p - origin): a rigid transform written as a move, then a turn. Far from
+// the world's origin the 4x4 form R p + t subtracts two large numbers after the
+// turn has rounded them: at 10^6 units, where a float's step is 1/16, every vertex
+// lands up to 1/32 unit off, and somewhere else whenever R changes by a hair. The
+// difference of two floats within a factor of 2 of each other is exact (Sterbenz),
+// so near the origin given (the eye) the move loses nothing and the turn acts on
+// small numbers.
+inline void transform_points_from(const float* in, float* out, uint32_t first, uint32_t count, const glm::vec3& origin,
+                                  const glm::mat3& r) {
+  for (uint32_t v = first; v < first + count; ++v) {
+    const float* p = in + 3 * v;
+    glm::vec3 q = r * (glm::vec3(p[0], p[1], p[2]) - origin);
+    out[3 * v] = q.x;
+    out[3 * v + 1] = q.y;
+    out[3 * v + 2] = q.z;
+  }
+}
+
 // d = normalize(M * d) for directions (normals take normal_matrix of the point
 // transform, tangents the transform itself). A zero vector stays zero.
 inline void transform_directions(const float* in, float* out, uint32_t first, uint32_t count, const glm::mat3& m) {

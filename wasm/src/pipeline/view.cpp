@@ -98,8 +98,9 @@ void light_vertices(Frame& f) {
 
 void stage_view(Frame& f) {
   const uint32_t V = f.vertexCount();
-  transform_points(f.position.data(), f.position.data(), 0, V, f.viewMatrix);
   const glm::mat3 rotation(f.viewMatrix);
+  const Camera& c = f.options->camera;
+  transform_points_from(f.position.data(), f.position.data(), 0, V, glm::vec3(c.eye[0], c.eye[1], c.eye[2]), rotation);
   if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), 0, V, rotation);
   if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), 0, V, rotation);
 
