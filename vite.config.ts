@@ -2,7 +2,10 @@
 // web/public/wasm/ and are loaded at run time by URL, never bundled: the pthread
 // build's worker script finds its .mjs beside it by name, so the files must stay
 // together and unrenamed.
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+
+const page = (name: string) => fileURLToPath(new URL(`web/${name}`, import.meta.url));
 
 // Cross-origin isolation gives the page SharedArrayBuffer, so the main thread can
 // read finished frames in the worker's memory in place (DESIGN.md, Threads).
@@ -22,6 +25,10 @@ export default defineConfig({
     // The code panel's chunk (CodeMirror and acorn, about 700 kB) loads lazily,
     // while the render thread starts: it is not on the path to the first frame.
     chunkSizeWarningLimit: 800,
+    // Two pages: the demo, and the labs (their index and each lab, by the URL's hash).
+    rolldownOptions: {
+      input: { main: page('index.html'), labs: page('labs.html') },
+    },
   },
   worker: {
     format: 'es',

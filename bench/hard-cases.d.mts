@@ -1,4 +1,4 @@
-import type { Scene } from '../tests/hard-cases/scenes.js';
+import type { Scene } from '../web/src/labs/hard-case-scenes.js';
 
 /** One hard case judged for one renderer, with the figures it was judged on. */
 export interface HardCaseRow {

@@ -4,7 +4,7 @@
 // The C++ variants are judged by the Vitest suites (tests/unit/hard-cases*.test.ts),
 // run here with EASEL_HARD_CASES_OUT so that they write their findings as JSON. The
 // renderers the page adds and we do not control (Canvas 2D, WebGL2) are judged in the
-// page through window.easel, on the same scenes (tests/hard-cases/scenes.js), with
+// page through window.easel, on the same scenes (web/src/labs/hard-case-scenes.js), with
 // what the page can measure: the error against the exact reference (error()), the
 // overdraw counts where the renderer keeps them, the covered pixels, and whether a
 // second frame is the same.
@@ -16,7 +16,7 @@ import { fileURLToPath } from 'node:url';
 import {
   COPLANAR, DEGENERATE, FAN, FAR_OFF_SCREEN, GRIDS, grazingPlane, NEAR_PLANE, nearPlaneTogether, perspectiveSubpixel,
   randomSubpixel, SLIVER_PAIRS, viewScene,
-} from '../tests/hard-cases/scenes.js';
+} from '../web/src/labs/hard-case-scenes.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 

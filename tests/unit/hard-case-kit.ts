@@ -1,5 +1,5 @@
 // What the hard-case suites share: the module, the variants they run, one way to show
-// a scene (tests/hard-cases/scenes.js) and measure a variant against the reference
+// a scene (web/src/labs/hard-case-scenes.js) and measure a variant against the reference
 // renderer, and the findings: one row per case and variant with its figures, the
 // invariant the case must keep, in words, and whether that variant kept it. Every
 // variant is judged; the half-space one must keep every invariant (a case it is known
@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, expect } from 'vitest';
 import { EaselCore, type Options } from '../../web/src/engine/core';
-import type { Scene } from '../hard-cases/scenes.js';
+import type { Scene } from '../../web/src/labs/hard-case-scenes.js';
 import { loadModule } from './module';
 
 /** The module's core; set before the first test of a suite that calls useHardCases(). */

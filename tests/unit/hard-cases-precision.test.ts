@@ -6,7 +6,7 @@
 // kept as `it.fails` with the finding named, so that its fix shows up here.
 import { describe, expect, it } from 'vitest';
 import { OrbitControls } from '../../web/src/ui/orbit-controls';
-import { brokenGrid, COPLANAR, planesApart } from '../hard-cases/scenes.js';
+import { brokenGrid, COPLANAR, planesApart } from '../../web/src/labs/hard-case-scenes.js';
 import { core, drawScene, eachRaster, errorFigures, measure, type Measured, type Raster, show, useHardCases } from './hard-case-kit';
 
 useHardCases('precision');

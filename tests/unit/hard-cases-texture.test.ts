@@ -5,7 +5,7 @@
 // picture. Every variant is judged and reported in the table printed at the end;
 // the half-space one must keep the invariants.
 import { describe, expect, it } from 'vitest';
-import { grazingPlane, shiftedQuad } from '../hard-cases/scenes.js';
+import { grazingPlane, shiftedQuad } from '../../web/src/labs/hard-case-scenes.js';
 import { core, eachRaster, errorFigures, measure, type Measured, show, useHardCases } from './hard-case-kit';
 
 useHardCases('texture');

@@ -1,4 +1,4 @@
-// Hard cases of coverage (issue 4, cases 1-6), each a scene (tests/hard-cases/scenes.js)
+// Hard cases of coverage (issue 4, cases 1-6), each a scene (web/src/labs/hard-case-scenes.js)
 // with the invariant it must keep, drawn by the C++ raster variants and compared with
 // the reference. Every variant is judged and reported in the table printed at the end;
 // the half-space rasterizer must keep every invariant (where the DDA scanline one
@@ -13,7 +13,7 @@ import { describe, expect, it } from 'vitest';
 import {
   DEGENERATE, FAN, FAR_OFF_SCREEN, GRIDS, NEAR_PLANE, nearPlaneTogether, perspectiveSubpixel, randomSubpixel,
   SLIVER_PAIRS, viewScene,
-} from '../hard-cases/scenes.js';
+} from '../../web/src/labs/hard-case-scenes.js';
 import { core, drawScene, eachRaster, errorFigures, measure, type Raster, show, useHardCases } from './hard-case-kit';
 
 useHardCases('coverage');

@@ -13,7 +13,7 @@ const table = parseDeclarations(declarations);
 // What StageFrame has that a stage does not use: the stage slot's refresh and the
 // private plumbing over the module's memory.
 const INTERNAL = new Set(['constructor', 'refresh', 'core', 'm', 'memory', 'pointers', 'scratch', 'scratchView',
-  'lengthOf', 'take', 'resize', 'takeFramebuffer', 'readObjects', 'readCamera', 'view', 'f32']);
+  'lengthOf', 'take', 'resize', 'takeFramebuffer', 'takeTexture', 'readObjects', 'readCamera', 'view', 'f32']);
 
 describe('frame.d.ts', () => {
   let frame: StageFrame;

@@ -139,3 +139,29 @@ describe('the contract check after a JavaScript stage', () => {
     expect(at(45, 35)).toBe(0);
   });
 });
+
+describe('the texture on the frame', () => {
+  it('is the scene texture, viewed in place, with its sampler and its height map', () => {
+    core.loadShape('cube');
+    core.makeTexture('bricks', 64);
+    core.set({ width: 32, height: 32, shading: 'bump', texture: { filter: 'nearest', wrap: 'clamp' } });
+    core.beginFrame(0);
+    try {
+      frame.refresh({ shading: 'bump', zbuffer: true, cull: true });
+      const t = frame.texture!;
+      expect([t.width, t.height, t.filter, t.wrap]).toEqual([64, 64, 'nearest', 'clamp']);
+      const m = core.module;
+      expect(Array.from(t.texels.slice(0, 64))).toEqual(Array.from(new Uint32Array(m.HEAPU8.buffer, m._easel_texture_texels(), 64)));
+      expect(frame.heightMap.length).toBe(64 * 64);
+      expect(frame.heightMap.every((h) => h >= 0 && h <= 1)).toBe(true);
+      expect(new Set(frame.heightMap).size).toBeGreaterThan(1); // mortar lower than brick
+      // Luminance: the brightest texel is the highest.
+      const y = (c: number) => 0.2126 * (c & 0xff) + 0.7152 * ((c >>> 8) & 0xff) + 0.0722 * ((c >>> 16) & 0xff);
+      const brightest = t.texels.reduce((best, c, i) => (y(c) > y(t.texels[best]) ? i : best), 0);
+      expect(frame.heightMap[brightest]).toBe(Math.max(...frame.heightMap));
+    } finally {
+      core.endFrame();
+    }
+    core.set({ texture: { filter: 'bilinear', wrap: 'repeat' } });
+  });
+});

@@ -493,6 +493,17 @@ EXPORT uint32_t easel_frame_object_vertex_count(uint32_t i) {
   return i < easel_frame_object_count() ? g_pipeline.frame().list->objects[i].vertexCount : 0;
 }
 
+// Object i's transforms as the scene gives them, for a stage that builds the
+// matrices itself: object scale, rotation (degrees about x, y, z) and translation,
+// then world rotation and translation; 15 floats.
+EXPORT int easel_frame_object_transform(uint32_t i, float* out) {
+  if (i >= g_scene.objects.size() || !out) return fail("frame_object_transform: no object " + std::to_string(i));
+  const SceneObject& o = g_scene.objects[i];
+  const glm::vec3 parts[5] = {o.object.scale, o.object.rotate, o.object.translate, o.world.rotate, o.world.translate};
+  for (int k = 0; k < 5; ++k) std::memcpy(out + 3 * k, &parts[k], sizeof parts[k]);
+  return 0;
+}
+
 // Light i of the frame, in view space: kind (0 directional, 1 point), the
 // direction towards it or its position, its colour. Returns the light count.
 EXPORT int easel_frame_light(int i, float* out) {
@@ -506,6 +517,14 @@ EXPORT int easel_frame_light(int i, float* out) {
   }
   return l.count;
 }
+
+// The frame's texture (null when the scene has none): its texels, RGBA8 row by row
+// from v = 0, and its height map, one height in [0, 1] per texel, for bump mapping.
+EXPORT const uint32_t* easel_frame_texels() {
+  const Texture* t = g_pipeline.frame().texture;
+  return t ? t->texels.data() : nullptr;
+}
+EXPORT const float* easel_frame_height_map() { return g_pipeline.frame().texture ? g_pipeline.frame().heightMap : nullptr; }
 
 // The material: albedo r g b, ambient, diffuse, specular, shininess.
 EXPORT void easel_frame_material(float* out) {

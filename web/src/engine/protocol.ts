@@ -5,6 +5,7 @@
 // once drawn, as `release`.
 import type { MeshInput, Options, StageName, Stats } from './core';
 import type { ModelEntry } from './models';
+import type { LabScene } from './lab-scene';
 import type { LocatedError } from './student-code';
 
 // One set of names for both halves: the core's, and the options'.
@@ -71,6 +72,8 @@ export type WorkerCall =
   | { method: 'load'; args: [name: string, tessellation?: number] }
   | { method: 'loadBytes'; args: [bytes: Uint8Array, label: string] }
   | { method: 'loadMesh'; args: [mesh: MeshInput] }
+  // A lab's scene (lab-scene.ts): its shape shown by several objects, posed before every frame.
+  | { method: 'loadScene'; args: [scene: LabScene] }
   | { method: 'set'; args: [options: SetOptions] }
   | { method: 'overdraw'; args: [] }
   // Student stages (stage-slots.ts): compile and use, back to the reference, the
@@ -85,7 +88,8 @@ export type WorkerCall =
 export type ModelSource =
   | { kind: 'load'; name: string; tessellation?: number }
   | { kind: 'loadBytes'; bytes: Uint8Array; label: string }
-  | { kind: 'loadMesh'; mesh: MeshInput };
+  | { kind: 'loadMesh'; mesh: MeshInput }
+  | { kind: 'loadScene'; scene: LabScene };
 
 /** What a render thread started again after a runaway stage takes over (student.ts). */
 export interface RestoreState {

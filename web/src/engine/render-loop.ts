@@ -23,6 +23,7 @@
 // come back to be reused; views are made again only when a buffer moved.
 import type { EaselCore } from './core';
 import { Canvas2DRaster } from './canvas2d-raster';
+import type { SceneClock } from './lab-scene';
 import { STAGES, type CompareReply, type ErrorFigures, type FrameMessage, type FramePath, type SetOptions, type StageErrorMessage } from './protocol';
 import { WebGL2Raster } from './webgl2-raster';
 import type { FrameLook, StageFailure, StageSlots } from './stage-slots';
@@ -50,6 +51,8 @@ export class RenderLoop {
   private readonly scope: WorkerScope;
   private readonly canvas2d = new Canvas2DRaster();
   private readonly webgl2 = new WebGL2Raster();
+  /** A lab's moving scene, posed before each frame (requests.ts sets it). */
+  scene: SceneClock | null = null;
 
   // Pacing.
   private continuous = true;
@@ -316,6 +319,7 @@ export class RenderLoop {
     const c = this.core!;
     const m = this.message;
     const start = performance.now();
+    this.scene?.pose(c);
     const failure = this.runFrame(target, false);
     if (failure) {
       this.reportFailure(failure);

@@ -10,6 +10,7 @@
 // too, so the page imports one module.
 
 import type { MeshInput, StageName } from './core';
+import type { LabScene } from './lab-scene';
 import type {
   CompareReply,
   ErrorFigures,
@@ -33,7 +34,7 @@ export * from './protocol';
 
 type Pending = { resolve: (v: any) => void; reject: (e: Error) => void; method: string; sent: number };
 
-const LOADS = ['load', 'loadBytes', 'loadMesh'];
+const LOADS = ['load', 'loadBytes', 'loadMesh', 'loadScene'];
 
 export class Renderer {
   /** Bumped by every call that changes what a frame shows; frames carry the
@@ -114,6 +115,11 @@ export class Renderer {
   loadMesh(mesh: MeshInput): Promise<LoadResult> {
     // Copies, so the caller keeps its arrays (a transfer would detach them).
     return this.remember(this.call({ method: 'loadMesh', args: [mesh] }, true), { kind: 'loadMesh', mesh });
+  }
+
+  /** A lab's scene: from the next frame on, its objects move as it says (lab-scene.ts). */
+  loadScene(scene: LabScene): Promise<LoadResult> {
+    return this.remember(this.call({ method: 'loadScene', args: [scene] }, true), { kind: 'loadScene', scene });
   }
 
   set(options: SetOptions): Promise<void> {

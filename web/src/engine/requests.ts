@@ -7,6 +7,7 @@
 // thread (never on the page's) and puts it in its slot; the loop runs it.
 import { EaselCore } from './core';
 import { SHAPES, SHAPE_NAMES, decodeImage, fetchBytes, fetchModelIndex, type ModelEntry } from './models';
+import { SceneClock, buildScene, poseScene, type LabScene } from './lab-scene';
 import { StageWatch } from './stage-watch';
 import { messageOf, type RenderLoop, type WorkerScope } from './render-loop';
 import { STAGES, type InitInfo, type LoadResult, type MeshInput, type RestoreState, type SetCodeReply, type SetOptions, type StageName, type ToWorker } from './protocol';
@@ -128,8 +129,13 @@ export class Requests {
         ? ((name, tessellation) => () => this.load(name, tessellation))(message.args[0], message.args[1])
         : message.method === 'loadBytes'
           ? ((bytes, label) => async () => this.loadBytes(bytes, label))(message.args[0], message.args[1])
-          : ((mesh) => async () => this.loadMesh(mesh))(message.args[0]);
-    const done = this.loadChain.then(run);
+          : message.method === 'loadScene'
+            ? ((scene) => async () => this.loadScene(scene))(message.args[0])
+            : ((mesh) => async () => this.loadMesh(mesh))(message.args[0]);
+    const done = this.loadChain.then(() => {
+      this.loop.scene = null; // a lab's scene moves until another model comes in
+      return run();
+    });
     this.loadChain = done.catch(() => {});
     done
       .then(
@@ -182,6 +188,7 @@ export class Requests {
       if (model?.kind === 'load') await this.load(model.name, model.tessellation);
       else if (model?.kind === 'loadBytes') this.loadBytes(model.bytes, model.label);
       else if (model?.kind === 'loadMesh') this.loadMesh(model.mesh);
+      else if (model?.kind === 'loadScene') this.loadScene(model.scene);
     } catch (error) {
       this.scope.postMessage({ type: 'error', message: `restart: model not restored: ${messageOf(error)}` });
     }
@@ -267,6 +274,16 @@ export class Requests {
 
   private loadBytes(bytes: Uint8Array, label: string): LoadResult {
     const result = withContext(label, () => this.core!.loadModel(bytes));
+    this.modelTexture = false;
+    this.refreshTexture();
+    return this.withBounds(result);
+  }
+
+  private loadScene(scene: LabScene): LoadResult {
+    const core = this.core!;
+    const result = withContext('loadScene', () => buildScene(core, scene));
+    poseScene(core, scene, 0);
+    this.loop.scene = new SceneClock(scene);
     this.modelTexture = false;
     this.refreshTexture();
     return this.withBounds(result);

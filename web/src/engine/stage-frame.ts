@@ -45,6 +45,21 @@ export interface StageObject {
   vertexCount: number;
   objectMatrix: Float32Array; // 16 floats, column-major
   worldMatrix: Float32Array;
+  // The transforms' parts, x y z each: what the matrices are made of.
+  scale: Float32Array;
+  rotate: Float32Array;
+  translate: Float32Array;
+  worldRotate: Float32Array;
+  worldTranslate: Float32Array;
+}
+
+/** The scene's texture as a stage samples it (raster/texture_sample.h has the conventions). */
+export interface StageTexture {
+  texels: Uint32Array<ArrayBufferLike>; // RGBA8, R in the low byte, row by row from v = 0
+  width: number;
+  height: number;
+  filter: 'nearest' | 'bilinear';
+  wrap: 'repeat' | 'clamp';
 }
 
 /** What a stage declares about the pixels it wrote outside the framebuffer. */
@@ -82,6 +97,10 @@ export class StageFrame {
   // The framebuffer: RGBA8 (R in the low byte) and window depth (null without a z-buffer).
   color = EMPTY.u32;
   depth: Float32Array | null = null;
+  /** The texture, its texels viewed in place; null when the scene has none. */
+  texture: StageTexture | null = null;
+  /** One height in [0, 1] per texel of the texture; empty without one. */
+  heightMap = EMPTY.f32;
   width = 0;
   height = 0;
 
@@ -142,6 +161,7 @@ export class StageFrame {
     this.memory = this.m.HEAPU8.buffer;
     for (const name of STREAM_NAMES) this.take(name, moved);
     this.takeFramebuffer(moved);
+    this.takeTexture(moved);
     if (moved || this.viewMatrix.length === 0) {
       this.scratchView = this.f32(this.scratch, 16);
       this.viewMatrix = this.f32(this.m._easel_frame_matrix(0), 16);
@@ -280,23 +300,48 @@ export class StageFrame {
       this.depth = new Float32Array(this.m.HEAPU8.buffer, depthPtr, w * h);
   }
 
+  private takeTexture(moved: boolean): void {
+    const m = this.m;
+    const ptr = m._easel_frame_texels();
+    if (!ptr) {
+      this.texture = null;
+      this.heightMap = EMPTY.f32;
+      return;
+    }
+    const width = m._easel_texture_width(), height = m._easel_texture_height(), sampler = m._easel_texture_sampler();
+    const t = (this.texture ??= { texels: EMPTY.u32, width: 0, height: 0, filter: 'bilinear', wrap: 'repeat' });
+    const n = width * height, heights = m._easel_frame_height_map();
+    if (moved || t.texels.byteOffset !== ptr || t.texels.length !== n) t.texels = new Uint32Array(m.HEAPU8.buffer, ptr, n);
+    if (moved || this.heightMap.byteOffset !== heights || this.heightMap.length !== n) this.heightMap = this.f32(heights, n);
+    t.width = width;
+    t.height = height;
+    t.filter = sampler & 1 ? 'bilinear' : 'nearest';
+    t.wrap = sampler & 2 ? 'clamp' : 'repeat';
+  }
+
   private readObjects(moved: boolean): void {
     const n = this.m._easel_frame_object_count();
     if (!moved && n === this.objects.length) {
       for (let i = 0; i < n; i++) {
         this.objects[i].firstVertex = this.m._easel_frame_object_first_vertex(i);
         this.objects[i].vertexCount = this.m._easel_frame_object_vertex_count(i);
+        this.m._easel_frame_object_transform(i, this.scratch);
+        copyTransform(this.objects[i], this.scratchView);
       }
       return;
     }
     this.objects.length = 0;
     for (let i = 0; i < n; i++) {
+      const part = () => new Float32Array(3);
       this.objects.push({
         firstVertex: this.m._easel_frame_object_first_vertex(i),
         vertexCount: this.m._easel_frame_object_vertex_count(i),
         objectMatrix: this.f32(this.m._easel_frame_matrix(2 + 2 * i), 16),
         worldMatrix: this.f32(this.m._easel_frame_matrix(3 + 2 * i), 16),
+        scale: part(), rotate: part(), translate: part(), worldRotate: part(), worldTranslate: part(),
       });
+      this.m._easel_frame_object_transform(i, this.scratch);
+      copyTransform(this.objects[i], this.scratchView);
     }
   }
 
@@ -342,6 +387,15 @@ export class StageFrame {
 
 function toByte(c: number): number {
   return c > 0 ? (c < 1 ? Math.trunc(Math.fround(Math.fround(c * 255) + 0.5)) : 255) : 0;
+}
+
+/** An object's transforms from the 15 floats the C API writes: scale, rotate, translate, world rotate, world translate. */
+function copyTransform(o: StageObject, t: Float32Array): void {
+  copy3(o.scale, t, 0);
+  copy3(o.rotate, t, 3);
+  copy3(o.translate, t, 6);
+  copy3(o.worldRotate, t, 9);
+  copy3(o.worldTranslate, t, 12);
 }
 
 function copy3(to: Float32Array, from: Float32Array, at: number): void {

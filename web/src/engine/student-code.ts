@@ -18,7 +18,8 @@ export interface LocatedError {
   module?: 'stage' | 'helpers';
 }
 
-export type LoadResult<T> = { ok: true; value: T; modules: StageModules } | { ok: false; error: LocatedError };
+/** `exports`: everything the stage's module exports, the default export among them. */
+export type LoadResult<T> = { ok: true; value: T; modules: StageModules; exports: Record<string, unknown> } | { ok: false; error: LocatedError };
 
 export const HELPERS_SPECIFIER = './helpers.js';
 
@@ -173,7 +174,7 @@ export async function loadStage(source: string, helpers: string, loader: ModuleL
           : `the default export is ${typeof stage}, not a function: write export default function stage(frame) { ... }`;
       return { ok: false, error: { message } };
     }
-    return { ok: true, value: stage as StudentStage, modules };
+    return { ok: true, value: stage as StudentStage, modules, exports: namespace };
   } finally {
     for (const url of urls) loader.revoke(url);
   }

@@ -68,6 +68,10 @@ export interface StageFrame {
   color: Uint32Array;
   /** Window depth per pixel (0 near, 1 far), cleared to 1 before each frame; same layout as color. null when the z-buffer is off. */
   depth: Float32Array | null;
+  /** The scene's texture, or null without one. texels: RGBA8 (R in the low byte) row by row, (u, v) = (0, 0) the top-left corner of texel row 0 and texel (i, j) covering [i, i+1) x [j, j+1) in texel units; filter and wrap: how the reference samples it. Read only. */
+  readonly texture: { readonly texels: Uint32Array; readonly width: number; readonly height: number; readonly filter: 'nearest' | 'bilinear'; readonly wrap: 'repeat' | 'clamp' } | null;
+  /** One height in [0, 1] per texel of the texture (its luminance), same layout as texture.texels, for bump mapping. Empty without a texture. Read only. */
+  readonly heightMap: Float32Array;
   /** Framebuffer width in pixels. */
   readonly width: number;
   /** Framebuffer height in pixels. */
@@ -183,6 +187,16 @@ export interface StageObject {
   readonly objectMatrix: Float32Array;
   /** Object to world space: where the object is in the scene. Rigid (rotation and translation): normals take the same rotation. 16 floats, column-major. */
   readonly worldMatrix: Float32Array;
+  /** The object transform's scale along x, y, z (objectMatrix is made of scale, rotate and translate). */
+  readonly scale: Float32Array;
+  /** The object transform's rotation: degrees about the x, then the y, then the z axis of object space, so R = Rz Ry Rx (right-handed: counter-clockwise looking down each axis towards the origin). */
+  readonly rotate: Float32Array;
+  /** The object transform's translation x y z, applied last: objectMatrix = T Rz Ry Rx S. */
+  readonly translate: Float32Array;
+  /** The world transform's rotation: degrees about the world's x, then y, then z axis, so about the scene's origin. */
+  readonly worldRotate: Float32Array;
+  /** The world transform's translation x y z, applied after its rotation: worldMatrix = T Rz Ry Rx. */
+  readonly worldTranslate: Float32Array;
 }
 
 export interface PixelFault {

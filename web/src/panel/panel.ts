@@ -30,6 +30,8 @@ export interface PanelOptions {
   confirm?: (message: string) => boolean;
   /** The tab shown first. */
   tab?: TabName;
+  /** Starter code in place of the demo's, per tab (a lab's). */
+  starters?: Partial<Record<TabName, string>>;
 }
 
 /** What the page (and window.easel.student) can do with a mounted panel. */
@@ -62,6 +64,7 @@ const isMac = typeof navigator !== 'undefined' && /Mac|iPhone|iPad/.test(navigat
 class CodePanel implements PanelHandle {
   readonly element: HTMLElement;
   private readonly lab: string;
+  private readonly starters: Readonly<Record<TabName, string>>;
   private readonly ask: (message: string) => boolean;
   private readonly saver: AutoSaver;
   private readonly states = new Map<TabName, EditorState>();
@@ -87,13 +90,14 @@ class CodePanel implements PanelHandle {
 
   constructor(container: HTMLElement, private readonly host: StageHost, opts: PanelOptions) {
     this.lab = opts.lab ?? 'demo';
+    this.starters = { ...STARTERS, ...opts.starters };
     const store = opts.storage ?? window.localStorage;
     this.ask = opts.confirm ?? ((m) => window.confirm(m));
     this.saver = new AutoSaver(store, this.lab, (tab, problem) => problem && this.say(problem, 'problem'));
 
     for (const tab of TABS) {
       const saved = loadCode(store, this.lab, tab);
-      this.states.set(tab, createState(saved ?? STARTERS[tab], { change: (s) => this.changed(tab, s), run: () => void this.run(this.current) }));
+      this.states.set(tab, createState(saved ?? this.starters[tab], { change: (s) => this.changed(tab, s), run: () => void this.run(this.current) }));
       this.status.set(tab, initialStatus(saved !== null));
     }
     this.current = opts.tab ?? 'raster';
@@ -384,14 +388,14 @@ class CodePanel implements PanelHandle {
   }
 
   private resetToStarter(tab: TabName): void {
-    if (this.getCode(tab) === STARTERS[tab]) {
+    if (this.getCode(tab) === this.starters[tab]) {
       this.say(`The ${tab} tab already holds the starter code.`);
       return;
     }
     const name = tab === 'helpers' ? 'helpers.js' : `${tab} stage`;
     if (!this.ask(`Replace your ${name} code with the starter code?\n\nYour text stays in the editor's undo history: press ${isMac ? '⌘' : 'Ctrl'}+Z to bring it back.`)) return;
     this.show(tab);
-    this.apply(tab, replaceAll(this.stateOf(tab), STARTERS[tab]));
+    this.apply(tab, replaceAll(this.stateOf(tab), this.starters[tab]));
     this.say(`The ${name} is back to the starter code (${isMac ? '⌘' : 'Ctrl'}+Z undoes it). It runs when you press Run.`);
   }
 

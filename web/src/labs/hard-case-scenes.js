@@ -1,6 +1,7 @@
 // The scenes of the hard cases (issue 4), made in one place for the Vitest suites
-// (tests/unit/hard-cases*.test.ts, on the C++ variants) and the benchmark
-// (bench/hard-cases.mjs, on the renderers in the page). Plain data: a scene is
+// (tests/unit/hard-cases*.test.ts, on the C++ variants), the benchmark
+// (bench/hard-cases.mjs, on the renderers in the page) and the labs that hold a
+// student's stage to them (9, 11, 14). Plain data: a scene is
 // its triangles in world coordinates, the target's size and the camera.
 //
 // Screen scenes are given in pixels (x right, y down, z towards the eye) under an

@@ -1,0 +1,138 @@
+// The labs end to end: the index, a lab's page with its text typeset, its scene
+// running, a student's code run through the panel and checked after the Run, the
+// progress saved and shown on the index; a runaway stage failing its checks without
+// stopping the page; and the grader on a folder of submissions. Each lab in use is
+// saved as a picture in test-results/labs/. The pages are the built site (dist/ on
+// the static server), as the grader and a course's host serve them.
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import type { Page } from '@playwright/test';
+import { seededBugs, solution } from '../labs/submissions';
+import { expect, test } from './fixtures';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const shots = path.join(root, 'test-results/labs');
+const broken = (name: string) => fs.readFileSync(path.join(root, 'tests/labs/broken', name), 'utf8');
+
+const LABS = [
+  { number: 1, key: '01-transformations', stage: 'object', checks: 9 },
+  { number: 2, key: '02-shapes', stage: 'object', checks: 6 },
+  { number: 3, key: '03-world-space', stage: 'world', checks: 8 },
+  { number: 4, key: '04-view-space', stage: 'view', checks: 7 },
+  { number: 5, key: '05-perspective-and-cameras', stage: 'screen', checks: 9 },
+  { number: 6, key: '06-triangle-rasterization', stage: 'raster', checks: 5 },
+  { number: 7, key: '07-z-buffer', stage: 'raster', checks: 6 },
+  { number: 8, key: '08-gouraud-shading', stage: 'view', checks: 4 },
+  { number: 9, key: '09-clipping', stage: 'screen', checks: 6 },
+  { number: 10, key: '10-phong-shading', stage: 'raster', checks: 4 },
+  { number: 11, key: '11-texture-mapping', stage: 'raster', checks: 7 },
+  { number: 12, key: '12-bump-mapping', stage: 'raster', checks: 6 },
+  { number: 13, key: '13-performance', stage: 'raster', checks: 3 },
+  { number: 14, key: '14-robustness', stage: 'raster', checks: 8 },
+];
+
+test.use({ viewport: { width: 1680, height: 1000 } });
+
+async function openLab(page: Page, site: string, key: string): Promise<void> {
+  await page.goto(`${site}/labs.html#/${key}`);
+  await page.waitForFunction(() => window.easelLabs?.page !== undefined && window.easelLabs.page !== null, undefined, { timeout: 60_000 });
+}
+
+/** Runs code in the lab's panel as the Run button does; the checks follow by themselves. */
+async function runAndCheck(page: Page, stage: string, source: string): Promise<void> {
+  const result = await page.evaluate(({ stage, source }) => window.easelLabs.page!.setCode(stage, source), { stage, source });
+  expect(result).toEqual({ ok: true });
+  await expect(page.locator('#lab-check')).toHaveText('Check', { timeout: 60_000 });
+  await expect(page.locator('#lab-checks-summary')).not.toHaveText(/Running|Not checked/, { timeout: 60_000 });
+}
+
+for (const lab of LABS) {
+  test(`lab ${lab.number}: the solution, run in the panel, passes every check, and the index shows it`, async ({ page, pageErrors, staticURL }) => {
+    await openLab(page, staticURL, lab.key);
+    await expect(page.locator('#lab-text .katex').first()).toBeVisible();
+    await expect(page.locator('#lab-text img').first()).toBeVisible();
+    await expect(page.locator('.lab-check')).toHaveCount(lab.checks);
+    await runAndCheck(page, lab.stage, solution(lab.number));
+    await expect(page.locator('#lab-checks-summary')).toHaveText(`All ${lab.checks} checks pass: this lab is done.`);
+    await expect(page.locator('.lab-check.pass')).toHaveCount(lab.checks);
+    // The picture runs the student's stage.
+    await expect(page.locator('#code-status')).toContainText('running mine');
+    fs.mkdirSync(shots, { recursive: true });
+    await page.screenshot({ path: path.join(shots, `${String(lab.number).padStart(2, '0')}.png`) });
+
+    await page.goto(`${staticURL}/labs.html`);
+    const card = page.locator(`.lab-card[data-lab="${lab.key}"]`);
+    await expect(card).toHaveAttribute('data-done', 'true');
+    await expect(card.locator('.lab-state')).toHaveText('done');
+    expect(pageErrors).toEqual([]);
+  });
+
+  test(`lab ${lab.number}: a seeded bug fails its check, with the numbers`, async ({ page, staticURL }) => {
+    const [bug] = await seededBugs(lab.number);
+    await openLab(page, staticURL, lab.key);
+    await runAndCheck(page, lab.stage, bug.source);
+    const row = page.locator(`.lab-check[data-check="${bug.caughtBy}"]`);
+    await expect(row).toHaveClass(/fail/);
+    await expect(row.locator('.lab-check-detail')).toContainText(/\d/);
+    await row.scrollIntoViewIfNeeded();
+    await page.screenshot({ path: path.join(shots, `${String(lab.number).padStart(2, '0')}-failing.png`) });
+  });
+}
+
+/** A hash of the picture on the canvas now. */
+const canvasHash = (page: Page) =>
+  page.evaluate(() => {
+    const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
+    const { data } = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
+    let h = 0;
+    for (let i = 0; i < data.length; i += 4) h = (Math.imul(h, 31) + data[i] + 7 * data[i + 1] + 13 * data[i + 2]) | 0;
+    return h;
+  });
+
+test('a stage that never returns fails its checks, and the lab page goes on', async ({ page, staticURL }) => {
+  await openLab(page, staticURL, LABS[0].key);
+  // The live picture's watchdog stops it in the render thread, the checker's in the check thread.
+  await runAndCheck(page, 'object', broken('hangs.js'));
+  await expect(page.locator('.lab-check.fail')).toHaveCount(LABS[0].checks);
+  await expect(page.locator('.lab-check-detail').first()).toContainText('without finishing');
+  // The render thread was started again with the lab's scene, which still moves.
+  await expect(page.locator('#code-banner')).toBeVisible();
+  const before = await canvasHash(page);
+  await expect.poll(() => canvasHash(page), { timeout: 5000 }).not.toBe(before);
+});
+
+test('the grader grades a folder: solution, seeded bugs, a hang, a throw, a syntax error', async () => {
+  test.setTimeout(240_000);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'easel-grade-'));
+  const submissions = path.join(dir, 'in');
+  fs.mkdirSync(submissions);
+  fs.writeFileSync(path.join(submissions, 'solution.js'), solution(1));
+  const bugs = await seededBugs(1);
+  for (const bug of bugs.slice(0, 2)) fs.writeFileSync(path.join(submissions, `${bug.name}.js`), bug.source);
+  // The panel's export format, as a student downloads it.
+  const exported = { format: 'easel-code', version: 1, lab: '01-transformations', savedAt: new Date().toISOString(), stages: { object: solution(1) } };
+  fs.writeFileSync(path.join(submissions, 'exported.json'), JSON.stringify(exported));
+  for (const name of ['hangs.js', 'throws.js', 'syntax-error.js']) fs.writeFileSync(path.join(submissions, name), broken(name));
+
+  const out = path.join(dir, 'out');
+  const run = spawnSync(process.execPath, ['scripts/grade.mjs', '--lab', '1', submissions, '--out', out, '--workers', '2'], { cwd: root, encoding: 'utf8', timeout: 230_000 });
+  expect(run.status, run.stderr).toBe(0);
+  const lines = run.stdout.trim().split('\n');
+  expect(lines).toContain('solution.js: 9/9  all pass');
+  expect(lines).toContain('exported.json: 9/9  all pass');
+  for (const bug of bugs.slice(0, 2)) expect(lines.find((l) => l.startsWith(`${bug.name}.js:`))).toContain(bug.caughtBy);
+  expect(lines).toContain(`hangs.js: 0/9  failed: ${['scale', 'rotate-x', 'rotate-y', 'rotate-z', 'translate', 'rotation-order', 'composition', 'animation', 'picture'].join(', ')}`);
+  expect(lines.find((l) => l.startsWith('throws.js:'))).toMatch(/^throws\.js: 0\/9/);
+  expect(lines.find((l) => l.startsWith('syntax-error.js:'))).toMatch(/^syntax-error\.js: 0\/9/);
+
+  const csv = fs.readFileSync(path.join(out, 'lab-01.csv'), 'utf8').trim().split('\n');
+  expect(csv[0]).toBe('submission,score,passed,total,scale,rotate-x,rotate-y,rotate-z,translate,rotation-order,composition,animation,picture,reason');
+  expect(csv).toHaveLength(1 + 7);
+  const hang = JSON.parse(fs.readFileSync(path.join(out, 'hangs.json'), 'utf8'));
+  expect(hang.checks[0].detail).toMatch(/ran for \d+ ms without finishing/);
+  const syntax = JSON.parse(fs.readFileSync(path.join(out, 'syntax-error.json'), 'utf8'));
+  expect(syntax.checks[0].detail).toMatch(/line 3/);
+});

@@ -1,0 +1,3 @@
+// Its top level never finishes: the stage never even loads.
+while (true) {}
+export default function stage() {}

@@ -1,0 +1,5 @@
+// Does not parse: a bracket missing.
+export default function stage(frame) {
+  for (const o of frame.objects {
+  }
+}

@@ -1,0 +1,69 @@
+// The graders tested like code, in Node on the real module: for every lab with
+// material in tests/labs/, its solution passes every check, and each seeded bug
+// fails the check named for it. The grader's power is the share of seeded bugs
+// caught. The same checks, run twice, give the same numbers (seeded inputs).
+import { beforeAll, describe, expect, it } from 'vitest';
+import fs from 'node:fs';
+import path from 'node:path';
+import { EaselCore } from '../../web/src/engine/core';
+import { runChecks, type CheckResult } from '../../web/src/engine/lab-check';
+import { LabRunner } from '../../web/src/engine/lab-runner';
+import type { ModuleLoader } from '../../web/src/engine/student-code';
+import { LAB_CHECKS } from '../../web/src/labs/checks';
+import { seededBugs, solution, testedLabs } from '../labs/submissions';
+import { loadModule, root } from './module';
+
+const dataLoader: ModuleLoader = {
+  url: (text) => `data:text/javascript;base64,${Buffer.from(text).toString('base64')}`,
+  import: (url) => import(/* @vite-ignore */ url),
+  revoke: () => {},
+};
+const HELPERS = fs.readFileSync(path.join(root, 'web/src/panel/starters/helpers.js'), 'utf8');
+
+let core: EaselCore;
+beforeAll(async () => {
+  core = new EaselCore(await loadModule());
+});
+
+async function check(lab: number, source: string): Promise<CheckResult[]> {
+  const checks = LAB_CHECKS.get(lab)!;
+  const runner = new LabRunner(core);
+  for (const stage of checks.stages) {
+    const error = await runner.load(stage, source, HELPERS, dataLoader);
+    if (error) throw new Error(`${stage} did not load: ${error.message} (line ${error.line})`);
+  }
+  return runChecks(checks, runner);
+}
+
+const failing = (results: CheckResult[]) => results.filter((r) => !r.pass).map((r) => r.id);
+
+for (const lab of testedLabs()) {
+  describe(`lab ${lab}`, () => {
+    it('passes the solution on every check, the same way twice', async () => {
+      const results = await check(lab, solution(lab));
+      for (const r of results) expect(r.pass, `${r.id}: ${r.detail}`).toBe(true);
+      expect(results.map((r) => r.id)).toEqual(LAB_CHECKS.get(lab)!.checks.map((c) => c.id));
+      // A timed check's numbers are measured: only its verdict repeats.
+      const timed = new Set(LAB_CHECKS.get(lab)!.checks.filter((c) => c.timed).map((c) => c.id));
+      const repeatable = (rs: CheckResult[]) => rs.map((r) => (timed.has(r.id) ? { id: r.id, pass: r.pass } : r));
+      expect(repeatable(await check(lab, solution(lab)))).toEqual(repeatable(results));
+    });
+
+    it('catches every seeded bug with the check named for it', async () => {
+      const bugs = await seededBugs(lab);
+      expect(bugs.length).toBeGreaterThanOrEqual(3);
+      const ids = LAB_CHECKS.get(lab)!.checks.map((c) => c.id);
+      let caught = 0;
+      for (const bug of bugs) {
+        expect(ids, `${bug.name} names a check the lab has`).toContain(bug.caughtBy);
+        const results = await check(lab, bug.source);
+        const named = results.find((r) => r.id === bug.caughtBy)!;
+        expect(named.pass, `${bug.name} should fail ${bug.caughtBy}; failing: ${failing(results).join(', ') || 'none'}`).toBe(false);
+        expect(named.compared.length).toBeGreaterThan(20);
+        expect(named.detail).toMatch(/\d/); // the numbers
+        caught++;
+      }
+      console.log(`lab ${lab}: the grader caught ${caught} of ${bugs.length} seeded bugs (power ${caught / bugs.length})`);
+    });
+  });
+}

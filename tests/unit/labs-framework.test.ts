@@ -1,0 +1,104 @@
+// What every lab shares, without the module: the comparisons checks are made of,
+// the seeded inputs, the lab texts (every formula typesets, every figure exists),
+// submissions as the grader reads them, and progress as the index reads it.
+import { describe, expect, it } from 'vitest';
+import fs from 'node:fs';
+import path from 'node:path';
+import { compareNumbers, numbersFinding, pictureFinding, seeded } from '../../web/src/engine/lab-check';
+import { poseAt } from '../../web/src/engine/lab-scene';
+import { BUILT, labKey } from '../../web/src/labs/catalog';
+import { LAB_CHECKS } from '../../web/src/labs/checks';
+import { renderInstructions } from '../../web/src/labs/page/markdown';
+import { loadProgress, progressOf, saveProgress } from '../../web/src/labs/progress';
+import { readSubmission } from '../../web/src/labs/submission';
+import { writeCodeFile } from '../../web/src/panel/code-file';
+import { root } from './module';
+
+describe('comparisons', () => {
+  it('finds the worst element beyond the tolerance, NaN worst of all', () => {
+    const m = compareNumbers([1, 2, 3, 4], [1, 2.5, NaN, 4.00001], 1e-3);
+    expect(m).toMatchObject({ count: 4, beyond: 2, index: 2 });
+    expect(Number.isNaN(m.worst)).toBe(true);
+    const ok = compareNumbers([1, 2], [1.00001, 2], 1e-3);
+    expect(ok.beyond).toBe(0);
+    expect(numbersFinding('x', ok, 1e-3, String).pass).toBe(true);
+  });
+
+  it('says which element, both values and the tolerance when it fails', () => {
+    const f = numbersFinding('the corners', compareNumbers([0, 5], [0, 4], 1e-4), 1e-4, (i) => `vertex ${i}`);
+    expect(f.pass).toBe(false);
+    expect(f.detail).toBe("1 of 2 numbers differ; the worst is vertex 1: yours 5, the reference's 4 (difference 1, allowed 1.0e-4)");
+  });
+
+  it('marks the pixels that differ in a picture', () => {
+    const a = new Uint8ClampedArray(4 * 4).fill(255), b = a.slice();
+    b[4] = 0;
+    const f = pictureFinding('p', 2, 2, a, b);
+    expect(f.pass).toBe(false);
+    expect(f.picture!.differing).toBe(1);
+    expect([...f.picture!.diff.slice(4, 8)]).toEqual([255, 0, 0, 255]);
+  });
+
+  it('draws the same inputs from the same seed', () => {
+    const a = seeded(7), b = seeded(7);
+    const xs = Array.from({ length: 5 }, a);
+    expect(Array.from({ length: 5 }, b)).toEqual(xs);
+    expect(new Set(xs).size).toBe(5);
+    for (const x of xs) expect(x >= 0 && x < 1).toBe(true);
+  });
+
+  it('poses a moving object the same way at the same time', () => {
+    const m = { translate: [1, 0, 0] as [number, number, number], spin: [0, 90, 0] as [number, number, number], pulse: { amount: 0.5, period: 2 } };
+    expect(poseAt(m, 0.5)).toEqual({ scale: [1.5, 1.5, 1.5], rotate: [0, 45, 0], translate: [1, 0, 0], worldRotate: [0, 0, 0], worldTranslate: [0, 0, 0] });
+  });
+});
+
+describe('the lab texts', () => {
+  for (const lab of BUILT) {
+    it(`lab ${lab.number}: every formula typesets and every figure is in its folder`, () => {
+      const folder = path.join(root, 'web/src/labs', labKey(lab));
+      const html = renderInstructions(lab.instructions, (name) => (fs.existsSync(path.join(folder, 'figures', name)) ? `found/${name}` : undefined));
+      expect(html).toContain('class="katex"');
+      expect(html).not.toContain('katex-error');
+      expect(html).not.toMatch(/\$[^<]*\$/); // no math left untypeset
+      const images = [...html.matchAll(/<img src="([^"]+)"/g)].map((m) => m[1]);
+      expect(images.length).toBeGreaterThan(0);
+      for (const src of images) expect(src).toMatch(/^found\//);
+      // The text names every check the lab has (as far as its first comma or colon).
+      const text = html.replace(/&#39;/g, "'").replace(/\s+/g, ' ').toLowerCase();
+      for (const c of LAB_CHECKS.get(lab.number)!.checks) expect(text, c.title).toContain(c.title.split(/[,:]/)[0].toLowerCase());
+    });
+  }
+});
+
+describe('submissions', () => {
+  const lab = { stages: ['object'], key: '01-transformations' };
+
+  it('reads a single stage file as the lab\'s stage, with the starter helpers', () => {
+    const s = readSubmission('export default function object(frame) {}\n', lab);
+    expect(s.ok && s.code.stages.object).toMatch(/export default/);
+    expect(s.ok && s.code.helpers).toMatch(/export function transformPoint/);
+  });
+
+  it('reads an exported code file, its helpers too', () => {
+    const file = writeCodeFile('01-transformations', { object: 'export default () => {};', helpers: 'export const x = 1;' });
+    expect(readSubmission(file, lab)).toEqual({ ok: true, code: { stages: { object: 'export default () => {};' }, helpers: 'export const x = 1;' }, notes: [] });
+  });
+
+  it('says what is missing when the file has no stage of the lab', () => {
+    const file = writeCodeFile('01-transformations', { raster: 'export default () => {};' });
+    expect(readSubmission(file, lab)).toEqual({ ok: false, error: 'the file has no object stage, which lab 01-transformations checks' });
+  });
+});
+
+describe('progress', () => {
+  it('is saved per lab and read back; a broken record reads as none', () => {
+    const store = new Map<string, string>();
+    const kv = { getItem: (k: string) => store.get(k) ?? null, setItem: (k: string, v: string) => void store.set(k, v), removeItem: (k: string) => void store.delete(k) };
+    const results = [{ id: 'a', pass: true }, { id: 'b', pass: false }].map((r) => ({ ...r, title: r.id, compared: '', detail: '', numbers: {} }));
+    saveProgress(kv, '01-transformations', progressOf(results, new Date('2026-01-01T00:00:00Z')));
+    expect(loadProgress(kv, '01-transformations')).toEqual({ checks: { a: true, b: false }, passed: 1, total: 2, at: '2026-01-01T00:00:00.000Z' });
+    store.set('easel.progress.03-world-space', '{not json');
+    expect(loadProgress(kv, '03-world-space')).toBeNull();
+  });
+});

@@ -1,0 +1,103 @@
+// A lab's scene: one shape shown by several objects, each with its own object and
+// world transform and a way of moving. The same description drives the live picture
+// (the render thread poses it before every frame, at the wall clock's time) and the
+// checks (posed at fixed times, so a check sees the same frames on every run).
+//
+// Motions are written as data, not code, so that a scene can cross to the render
+// thread and back in a message. A pose at time t (seconds) is:
+//   scale     = scale * (1 + pulse.amount sin(2π t / pulse.period))
+//   rotate    = rotate + spin t                      (degrees about x, y, z)
+//   translate = translate + glide.offset sin(2π t / glide.period)
+//   world rotate = world.rotate + orbit t, world translate = world.translate
+import type { EaselCore } from './core';
+
+export type Vec3 = [number, number, number];
+
+export interface ObjectMotion {
+  scale?: Vec3;
+  rotate?: Vec3;
+  translate?: Vec3;
+  world?: { rotate?: Vec3; translate?: Vec3 };
+  /** Grows and shrinks: the scale swells by `amount` (0.5: 50%) and back every `period` seconds. */
+  pulse?: { amount: number; period: number };
+  /** Spins about its own axes, degrees per second about x, y, z. */
+  spin?: Vec3;
+  /** Glides to translate + offset and back through translate - offset every `period` seconds. */
+  glide?: { offset: Vec3; period: number };
+  /** Orbits the scene's origin: world rotation, degrees per second about x, y, z. */
+  orbit?: Vec3;
+}
+
+export interface LabScene {
+  /** A shape the core generates (models.ts): every object shows it. */
+  shape: string;
+  objects: ObjectMotion[];
+}
+
+export interface Pose {
+  scale: Vec3;
+  rotate: Vec3;
+  translate: Vec3;
+  worldRotate: Vec3;
+  worldTranslate: Vec3;
+}
+
+const ONE: Vec3 = [1, 1, 1];
+const ZERO: Vec3 = [0, 0, 0];
+
+/** Where an object is when nothing moved it. */
+export const IDENTITY: Pose = { scale: ONE, rotate: ZERO, translate: ZERO, worldRotate: ZERO, worldTranslate: ZERO };
+
+/** A pose with only some parts set. */
+export function pose(parts: Partial<Pose>): Pose {
+  return { ...IDENTITY, ...parts };
+}
+
+/** Where an object is at time t seconds. */
+export function poseAt(m: ObjectMotion, t: number): Pose {
+  const wave = (period: number) => Math.sin((2 * Math.PI * t) / period);
+  const grow = m.pulse ? 1 + m.pulse.amount * wave(m.pulse.period) : 1;
+  const glide = m.glide ? wave(m.glide.period) : 0;
+  const scale = m.scale ?? ONE, rotate = m.rotate ?? ZERO, translate = m.translate ?? ZERO;
+  const spin = m.spin ?? ZERO, offset = m.glide?.offset ?? ZERO, orbit = m.orbit ?? ZERO;
+  const worldRotate = m.world?.rotate ?? ZERO;
+  return {
+    scale: map3((k) => scale[k] * grow),
+    rotate: map3((k) => rotate[k] + spin[k] * t),
+    translate: map3((k) => translate[k] + offset[k] * glide),
+    worldRotate: map3((k) => worldRotate[k] + orbit[k] * t),
+    worldTranslate: [...(m.world?.translate ?? ZERO)],
+  };
+}
+
+/** Loads the scene's shape and makes one object per motion (the load leaves one); the scene's counts. */
+export function buildScene(core: EaselCore, scene: LabScene): { vertices: number; triangles: number } {
+  const shape = core.loadShape(scene.shape);
+  for (let i = 1; i < scene.objects.length; i++) core.addObject();
+  const n = scene.objects.length;
+  return { vertices: shape.vertices * n, triangles: shape.triangles * n };
+}
+
+/** Sets every object's transforms to its pose at time t seconds (between frames). */
+export function poseScene(core: EaselCore, scene: LabScene, t: number): void {
+  scene.objects.forEach((m, i) => setPose(core, i, poseAt(m, t)));
+}
+
+export function setPose(core: EaselCore, object: number, p: Pose): void {
+  core.setObjectTransform(object, { scale: p.scale, rotate: p.rotate, translate: p.translate });
+  core.setWorldTransform(object, { rotate: p.worldRotate, translate: p.worldTranslate });
+}
+
+function map3(f: (k: number) => number): Vec3 {
+  return [f(0), f(1), f(2)];
+}
+
+/** The live scene of a render thread: posed before each frame at the wall clock's time. */
+export class SceneClock {
+  private readonly start = performance.now();
+  constructor(readonly scene: LabScene) {}
+
+  pose(core: EaselCore): void {
+    poseScene(core, this.scene, (performance.now() - this.start) / 1000);
+  }
+}

@@ -1,0 +1,155 @@
+// Lab 9, Clipping (the paper's A9): the screen stage. Cohen-Sutherland's
+// outcodes reject whole triangles and pick the planes the rest cross;
+// Sutherland-Hodgman cuts those against each plane, the near plane above all,
+// so that nothing behind the eye is ever divided by its w. The checks draw the
+// near-plane and far-off-screen hard cases of the pipeline's own suite
+// (web/src/labs/hard-case-scenes.js) with the student's stage and the reference's.
+import { between, pictureFinding, seeded, show, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
+import type { LabRunner } from '../../engine/lab-runner';
+import { buildScene, poseScene, type LabScene, type Vec3 } from '../../engine/lab-scene';
+import type { SetOptions } from '../../engine/protocol';
+import { loadHardCase, worstCase } from '../hard-case-checks';
+import { shadedPictureFinding } from '../shading-checks';
+import { FAR_OFF_SCREEN, NEAR_PLANE, viewScene, type Scene } from '../hard-case-scenes.js';
+
+/** Cubes going round the eye, close enough that the near plane cuts each as it passes. */
+export const scene: LabScene = {
+  shape: 'cube',
+  objects: Array.from({ length: 9 }, (_, i) => {
+    const a = (2 * Math.PI * i) / 9;
+    return {
+      scale: [0.34, 0.34, 0.34] as Vec3,
+      translate: [1.3 * Math.sin(a), 0.22 * Math.cos(3 * a), -1.3 * Math.cos(a)] as Vec3,
+      spin: [25 + 6 * i, 40 - 7 * i, 0] as Vec3,
+      orbit: [0, 12, 0] as Vec3,
+    };
+  }),
+};
+
+// The near plane at 0.9: a cube's centre passes 1.3 from the eye, its nearest
+// corner 0.71.
+export const view: SetOptions = {
+  shading: 'flat',
+  raster: 'halfspace',
+  zbuffer: true,
+  cull: true,
+  camera: { eye: [0, 0.15, 0], target: [0, 0, -3], fovY: 75, near: 0.9, far: 12 },
+};
+
+// A float's rounding in the projection may move a vertex to the next 1/256
+// pixel, and an edge over a pixel centre.
+const ALLOWED = 2;
+const WIRE: SetOptions = { shading: 'wireframe' };
+const FLAT: SetOptions = { shading: 'flat' };
+
+interface Case {
+  name: string;
+  scene: Scene;
+}
+
+const soup = (points: number[][]) => ({ points, indices: points.map((_, i) => i) });
+const nearPlaneCases = (): Case[] => Object.entries(NEAR_PLANE).map(([name, points]) => ({ name, scene: viewScene(soup(points)) }));
+
+/** Each case drawn whole after the student's screen stage and after the reference's. */
+function casePictures(id: string, title: string, what: string, cases: () => Case[], options: SetOptions): Check {
+  return {
+    id,
+    title,
+    run(runner): Finding {
+      const results = cases().map(({ name, scene: s }) => {
+        loadHardCase(runner, s, options);
+        const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
+        return { name, finding: pictureFinding(name, s.width, s.height, yours.pixels, reference.pixels, ALLOWED) };
+      });
+      return worstCase(`your picture of each of ${results.length} ${what} against the reference's (the pictures: the case that differs most)`, results);
+    },
+  };
+}
+
+/** A floor of quads from beside the eye to far ahead and behind it: the near plane cuts every line that runs past the eye. */
+function floorCase(): Case {
+  const points: number[][] = [];
+  const at = (i: number, j: number) => [-6 + 2 * i, -0.8, 4 - 2 * j];
+  for (let i = 0; i < 6; i++)
+    for (let j = 0; j < 6; j++) {
+      const [a, b, c, d] = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+      points.push(a, b, c, a, c, d);
+    }
+  return { name: 'a floor running under and behind the eye', scene: viewScene(soup(points)) };
+}
+
+/**
+ * Triangles crossing the near plane with a red, a green and a blue corner,
+ * Gouraud shaded: a vertex clipping makes takes its colour by the same t as
+ * its position, or the blend shows it.
+ */
+function attributes(runner: LabRunner): Finding {
+  const points = [
+    ...NEAR_PLANE['crossing near'], ...NEAR_PLANE['two vertices behind'], ...NEAR_PLANE['a vertex at w = 0'],
+    [-3, 1.2, -4], [1.5, 2, 2], [0.4, -1.5, -0.5],
+  ];
+  const colors = new Float32Array(points.flatMap((_, i) => [[1, 0.1, 0.1], [0.1, 1, 0.1], [0.1, 0.2, 1]][i % 3]));
+  const s = viewScene(soup(points));
+  loadHardCase(runner, s, { shading: 'gouraud' }, colors);
+  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
+  const compared = `your picture of 4 triangles crossing the near plane, each corner its own colour, Gouraud shaded, against the reference's`;
+  return shadedPictureFinding(compared, s.width, s.height, yours.pixels, reference.pixels, 1, ALLOWED);
+}
+
+/**
+ * Seeded triangles in and around the view volume: some wholly beyond one plane,
+ * some wide or tall enough to have corners beyond both sides, or beyond the top
+ * and the bottom (which no single plane rejects). Which list triangles your
+ * stage hands on, against those the reference does.
+ */
+function outcodes(runner: LabRunner): Finding {
+  const random = seeded(901);
+  const points: number[][] = [];
+  for (let t = 0; t < 60; t++) {
+    const z = -between(random, 0.3, 140), spread = 1.6 * -z;
+    // Every third triangle is wide, every third after it tall: past 0.77 |z| a corner is beyond a side.
+    const wide = t % 3 === 1 ? 2.2 : 0.6, tall = t % 3 === 2 ? 1.8 : 0.6;
+    const cx = between(random, -spread, spread) / (wide > 1 ? 4 : 1), cy = between(random, -spread, spread) / (tall > 1 ? 4 : 1);
+    for (let k = 0; k < 3; k++) points.push([cx + between(random, -wide, wide) * -z, cy + between(random, -tall, tall) * -z, z + between(random, -2, 2)]);
+  }
+  const s = viewScene(soup(points));
+  loadHardCase(runner, s, FLAT);
+  const handedOn = (student: boolean) => {
+    let drawn: number[] = [];
+    runner.run(student, 'screen', { after: 'screen', edit: (frame) => (drawn = [...new Set(frame.drawIds)].sort((a, b) => a - b)) });
+    return drawn;
+  };
+  const yours = handedOn(true), reference = handedOn(false);
+  const extra = yours.filter((t) => !reference.includes(t)), missing = reference.filter((t) => !yours.includes(t));
+  const compared = `the list triangles your screen stage hands on to be drawn against those the reference does, 60 seeded triangles in and around the view volume (the reference rejects a triangle when all three outcodes share a bit)`;
+  const numbers = { yours: yours.length, reference: reference.length, extra: extra.length, missing: missing.length };
+  if (!extra.length && !missing.length) return { pass: true, compared, detail: `the same ${reference.length} of 60 triangles`, numbers };
+  const some = (ts: number[]) => ts.slice(0, 6).map((t) => `${t} (${corners(points, t)})`).join(', ');
+  const parts = [];
+  if (missing.length) parts.push(`you dropped ${missing.length} the reference draws: ${some(missing)}`);
+  if (extra.length) parts.push(`you kept ${extra.length} wholly outside one plane: ${some(extra)}`);
+  return { pass: false, compared, detail: parts.join('; '), numbers };
+}
+
+const corners = (points: number[][], t: number) => points.slice(3 * t, 3 * t + 3).map((p) => `(${p.map(show).join(', ')})`).join(' ');
+
+function picture(runner: LabRunner): Finding {
+  runner.set({ ...view, width: 240, height: 150, background: [20, 23, 29], debug: 'none' });
+  buildScene(runner.core, scene);
+  poseScene(runner.core, scene, 2.4);
+  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
+  return pictureFinding("the lab's cubes going round the eye, cut by the near plane, drawn after your screen stage, against the reference's", yours.width, yours.height, yours.pixels, reference.pixels, 12);
+}
+
+export const lab: LabChecks = {
+  number: 9,
+  stages: ['screen'],
+  checks: [
+    casePictures('near-plane', 'Cut at the near plane, not dropped', 'near-plane hard cases (one triangle each, seen from the origin)', nearPlaneCases, FLAT),
+    casePictures('behind-the-eye', 'Nothing from behind the eye', 'near-plane hard cases and a floor under the eye, in wireframe', () => [...nearPlaneCases(), floorCase()], WIRE),
+    { id: 'attributes', title: 'Colours on the cut', run: attributes },
+    { id: 'outcodes', title: 'Outcodes: whole triangles rejected', run: outcodes },
+    casePictures('guard-band', 'Far off screen: the guard band', 'triangles with corners up to 10^7 pixels off screen', () => Object.entries(FAR_OFF_SCREEN).map(([name, s]) => ({ name, scene: s })), FLAT),
+    { id: 'picture', title: 'The picture', run: picture },
+  ],
+};

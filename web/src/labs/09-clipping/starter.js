@@ -1,0 +1,155 @@
+// Lab 9: Clipping. The screen stage: projection to clip space, then
+// Cohen-Sutherland outcodes for every vertex, whole triangles rejected
+// or kept by them, and the rest cut by Sutherland-Hodgman against each
+// plane they cross, the near plane above all; then the divide and the
+// viewport. Projecting, the divide and the viewport are given, and so
+// is carrying a new vertex's attributes into every stream: record()
+// takes the edge and the t that your newVertex worked out.
+import { transformPoint4 } from './helpers.js';
+
+// The contract: |x|, |y| stay below 2^14 pixels on screen.
+const GUARD_BAND_PIXELS = 1 << 14;
+// The planes of the view volume, each an outcode bit: 1 << plane.
+const NEAR = 0, FAR = 1, LEFT = 2, RIGHT = 3, BOTTOM = 4, TOP = 5;
+
+export default function screen(frame) {
+  vertexCount = frame.vertexCount;
+  made = 0;
+  drawn = 0;
+  const guard = GUARD_BAND_PIXELS / Math.max(frame.width, frame.height);
+  project(frame);
+  for (const t of frame.visible) clipTriangle(frame, t, guard);
+  addNewVertices(frame);
+  frame.setDrawCount(drawn);
+  frame.drawTris.set(tris.subarray(0, 3 * drawn));
+  frame.drawIds.set(ids.subarray(0, drawn));
+  toScreen(frame);
+}
+
+// ---- given: clip space, new vertices, the screen ---------------------
+
+// Kept from frame to frame, grown when a frame needs more.
+let clip = new Float64Array(0); // x y z w of every vertex, clip space
+let tris = new Uint32Array(0); // triangles to draw, 3 vertex numbers each
+let ids = new Uint32Array(0); // the list triangle each one came from
+// Each new vertex: on the edge from a to b, at t (0 at a, 1 at b).
+let madeFrom = new Uint32Array(0), madeT = new Float64Array(0);
+let made = 0, drawn = 0, vertexCount = 0;
+const q = [0, 0, 0, 0];
+
+/** Clip space, in doubles: a vertex far off screen keeps its precision. */
+function project(frame) {
+  const P = frame.projMatrix, p = frame.positions;
+  clip = grow(clip, 4 * vertexCount);
+  for (let v = 0; v < vertexCount; v++) {
+    transformPoint4(q, P, p[3 * v], p[3 * v + 1], p[3 * v + 2]);
+    clip.set(q, 4 * v);
+  }
+}
+
+/** Triangle (a, b, c), from list triangle t, to be drawn. */
+function emit(a, b, c, t) {
+  tris = grow(tris, 3 * (drawn + 1));
+  ids = grow(ids, drawn + 1);
+  tris[3 * drawn] = a;
+  tris[3 * drawn + 1] = b;
+  tris[3 * drawn + 2] = c;
+  ids[drawn++] = t;
+}
+
+/** Records a new vertex on the edge from a to b at t, for every stream; its number. */
+function record(a, b, t) {
+  madeFrom = grow(madeFrom, 2 * (made + 1));
+  madeT = grow(madeT, made + 1);
+  madeFrom[2 * made] = a;
+  madeFrom[2 * made + 1] = b;
+  madeT[made] = t;
+  return vertexCount + made++;
+}
+
+// The new vertices join every vertex stream, each blended from its
+// edge's ends by its t. They are made in order, each from older ones,
+// so one pass in order finds every input ready.
+function addNewVertices(frame) {
+  if (made === 0) return;
+  const first = frame.addVertices(made); // this moves the arrays
+  for (const [s, width] of [[frame.positions, 3], [frame.normals, 3], [frame.colors, 3], [frame.uvs, 2], [frame.tangents, 3]]) {
+    for (let k = 0; s.length > 0 && k < made; k++) {
+      const a = width * madeFrom[2 * k], b = width * madeFrom[2 * k + 1], v = width * (first + k);
+      for (let j = 0; j < width; j++) s[v + j] = s[a + j] + madeT[k] * (s[b + j] - s[a + j]);
+    }
+  }
+}
+
+// The perspective divide and the viewport: clip space to pixels, y
+// down, snapped to 1/256 pixel.
+function toScreen(frame) {
+  const { screenXY, screenZ, screenInvW, width, height } = frame;
+  for (let v = 0; v < frame.vertexCount; v++) {
+    const w = clip[4 * v + 3];
+    if (!(w > 0)) {
+      // At or behind the eye: no drawn triangle may use it.
+      screenXY[2 * v] = screenXY[2 * v + 1] = 0;
+      screenZ[v] = screenInvW[v] = 0;
+      continue;
+    }
+    screenXY[2 * v] = Math.round((clip[4 * v] / w * 0.5 + 0.5) * width * 256);
+    screenXY[2 * v + 1] = Math.round((0.5 - clip[4 * v + 1] / w * 0.5) * height * 256);
+    screenZ[v] = Math.min(Math.max(clip[4 * v + 2] / w * 0.5 + 0.5, 0), 1);
+    screenInvW[v] = 1 / w;
+  }
+}
+
+/** `array` if it holds n, else a larger one of its kind with its contents. */
+function grow(array, n) {
+  if (array.length >= n) return array;
+  const bigger = new array.constructor(Math.max(n, 2 * array.length, 64));
+  bigger.set(array);
+  return bigger;
+}
+
+// ---- yours ----------------------------------------------------------
+
+// How far inside a plane clip vertex v is (negative: outside). The
+// volume is -w <= x, y, z <= w; g pushes the side planes out to the
+// guard band.
+function inside(v, plane, g) {
+  const x = clip[4 * v], y = clip[4 * v + 1], z = clip[4 * v + 2], w = clip[4 * v + 3];
+  // TODO: one distance for each of NEAR, FAR, LEFT, RIGHT, BOTTOM, TOP.
+  return 1;
+}
+
+/** One bit for each plane vertex v is outside of, the sides at g. */
+function outcode(v, g) {
+  // TODO: bit (1 << plane) set when v is outside that plane (near and
+  // far at 1, the sides at g).
+  return 0;
+}
+
+const polygon = new Uint32Array(9), cut = new Uint32Array(9);
+
+function clipTriangle(frame, t, guard) {
+  const idx = frame.indices;
+  const a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
+  // TODO: nothing to draw when all three are outside one plane of the
+  // view volume (outcodes at g = 1); as it is when none is outside the
+  // guard band; otherwise cut it by clipPolygon against each plane it
+  // crosses and draw what is left as a fan.
+  emit(a, b, c, t);
+}
+
+// Sutherland-Hodgman: the part of the polygon (its n corners in
+// polygon[]) inside one plane, into polygon[]; returns its size.
+function clipPolygon(n, plane, g) {
+  // TODO: walk the edges; keep each corner inside, and a new vertex
+  // (newVertex) where an edge crosses the plane.
+  return n;
+}
+
+/** A new vertex on the edge from a to b, t of the way along; its number. */
+function newVertex(a, b, t) {
+  const v = record(a, b, t);
+  clip = grow(clip, 4 * (v + 1));
+  // TODO: its clip position, blended from a's and b's by t.
+  return v;
+}

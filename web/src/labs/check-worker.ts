@@ -1,0 +1,51 @@
+// The check thread: its own copy of the pipeline, where a lab's checks run the
+// student's stages against the reference on scenes of their own, never touching
+// the picture the student is looking at. Student code runs here as it does in the
+// render thread (compiled from text, in its stage slot, checked after it); a
+// check that runs away is the page's to stop (checker.ts): it ends this thread.
+import { EaselCore, type StageName } from '../engine/core';
+import { runChecks, type CheckResult } from '../engine/lab-check';
+import { LabRunner } from '../engine/lab-runner';
+import type { FromCheckThread, ToCheckThread } from './check-protocol';
+import { LAB_CHECKS } from './checks';
+
+const scope = self as unknown as { postMessage(m: FromCheckThread, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToCheckThread>) => void) | null };
+const BEAT: FromCheckThread = { type: 'beat' };
+let runner: LabRunner | null = null;
+
+scope.onmessage = ({ data }) => {
+  if (data.type === 'init') {
+    EaselCore.create(data.wasmBase, false).then(
+      (c) => {
+        runner = new LabRunner(c, () => scope.postMessage(BEAT));
+        scope.postMessage({ type: 'ready' });
+      },
+      (error) => scope.postMessage({ type: 'failed', message: error instanceof Error ? error.message : String(error) }),
+    );
+  } else void check(data);
+};
+
+async function check(m: Extract<ToCheckThread, { type: 'check' }>): Promise<void> {
+  const lab = LAB_CHECKS.get(m.lab);
+  if (!lab || !runner) {
+    scope.postMessage({ type: 'failed', message: lab ? 'the check thread has no pipeline' : `there is no lab ${m.lab}` });
+    return;
+  }
+  runner.forget();
+  for (const stage of lab.stages) {
+    scope.postMessage({ type: 'loading', stage });
+    const error = await runner.load(stage as StageName, m.code.stages[stage] ?? '', m.code.helpers);
+    if (error) {
+      scope.postMessage({ type: 'load-error', stage, error });
+      return;
+    }
+  }
+  const results = runChecks({ ...lab, checks: lab.checks.slice(m.from) }, runner, (id) =>
+    scope.postMessage({ type: 'started', check: lab.checks.findIndex((c) => c.id === id) }),
+  );
+  scope.postMessage({ type: 'done', results }, pictures(results));
+}
+
+function pictures(results: CheckResult[]): Transferable[] {
+  return results.flatMap((r) => (r.picture ? [r.picture.yours.buffer, r.picture.reference.buffer, r.picture.diff.buffer] : [])) as Transferable[];
+}

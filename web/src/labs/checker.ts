@@ -1,0 +1,158 @@
+// The page's side of the checks: it hands the student's code to the check thread
+// (check-worker.ts) and waits for the results, with the same watchdog the render
+// thread has (engine/watchdog.ts). A check whose frame goes quiet for longer than
+// a frame may take, or code whose top level never returns, ran away: the thread
+// is stopped, that check fails saying so, and a new thread goes on with the next.
+// Whatever the code does, check() resolves with one result per check.
+import { STAGES } from '../engine/core';
+import type { CheckResult } from '../engine/lab-check';
+import { RUNAWAY_MS, Watchdog, type WatchInputs } from '../engine/watchdog';
+import type { FromCheckThread, LabCode, ToCheckThread } from './check-protocol';
+import { LAB_CHECKS } from './checks';
+
+const WATCH_INTERVAL_MS = 50;
+const START_TIMEOUT_MS = 30_000;
+
+type Outcome =
+  | { kind: 'done'; results: CheckResult[] }
+  // The thread was stopped in check `check` (or while loading a stage's code), for `why`.
+  | { kind: 'stopped'; check: number; why: string; loading: boolean; ms: number }
+  | { kind: 'load-error'; stage: string; message: string };
+
+export class LabChecker {
+  private thread: { worker: Worker; ready: Promise<void> } | null = null;
+  private queue: Promise<unknown> = Promise.resolve();
+
+  constructor(private readonly wasmBase: string) {}
+
+  /** Runs every check of lab `lab` on `code`, one check run at a time. */
+  check(lab: number, code: LabCode): Promise<CheckResult[]> {
+    const run = this.queue.then(() => this.checkAll(lab, code));
+    this.queue = run.catch(() => {});
+    return run;
+  }
+
+  /** Ends the check thread (a new one starts with the next check). */
+  stop(): void {
+    this.thread?.worker.terminate();
+    this.thread = null;
+  }
+
+  private async checkAll(lab: number, code: LabCode): Promise<CheckResult[]> {
+    const checks = LAB_CHECKS.get(lab)?.checks;
+    if (!checks) throw new Error(`there is no lab ${lab}`);
+    const results: CheckResult[] = [];
+    while (results.length < checks.length) {
+      const outcome = await this.run(lab, code, results.length);
+      if (outcome.kind === 'done') {
+        results.push(...outcome.results);
+        break;
+      }
+      if (outcome.kind === 'load-error') {
+        const compared = `your ${outcome.stage} stage did not load, so nothing could be compared`;
+        return checks.map((c) => ({ id: c.id, title: c.title, pass: false, compared, detail: outcome.message, numbers: {} }));
+      }
+      this.stop();
+      // Code that never loads cannot be checked at all; otherwise the next check goes on.
+      const failed = outcome.loading ? checks.slice(results.length) : [checks[outcome.check]];
+      for (const c of failed) {
+        results.push({ id: c.id, title: c.title, pass: false, compared: 'nothing: the check was stopped', detail: outcome.why, numbers: { ms: Math.round(outcome.ms) } });
+      }
+    }
+    return results;
+  }
+
+  private start(): { worker: Worker; ready: Promise<void> } {
+    const worker = new Worker(new URL('./check-worker.ts', import.meta.url), { type: 'module', name: 'checks' });
+    const ready = new Promise<void>((resolve, reject) => {
+      const timer = setTimeout(() => reject(new Error('the check thread did not start')), START_TIMEOUT_MS);
+      worker.onmessage = ({ data }: MessageEvent<FromCheckThread>) => {
+        if (data.type !== 'ready' && data.type !== 'failed') return;
+        clearTimeout(timer);
+        if (data.type === 'ready') resolve();
+        else reject(new Error(`the check thread could not load the pipeline: ${data.message}`));
+      };
+      worker.onerror = (e) => reject(new Error(`the check thread failed: ${e.message}`));
+    });
+    worker.postMessage({ type: 'init', wasmBase: this.wasmBase } satisfies ToCheckThread);
+    return { worker, ready };
+  }
+
+  /** One run of the thread, from check `from` on, watched. */
+  private async run(lab: number, code: LabCode, from: number): Promise<Outcome> {
+    if (!this.thread) this.thread = this.start();
+    const { worker, ready } = this.thread;
+    try {
+      await ready;
+    } catch (error) {
+      this.stop();
+      throw error;
+    }
+    const stages = LAB_CHECKS.get(lab)!.stages;
+    const mask = stages.reduce((m, s) => m | (1 << STAGES.indexOf(s)), 0);
+    const watchdog = new Watchdog();
+    const w: WatchInputs = {
+      now: performance.now(), active: 0, sharedStage: -1, sharedMs: 0, continuous: true, changePending: false, held: 0,
+      lastFrameAt: performance.now(), lastFrameStudent: mask, loadSent: -1, setCodeStage: -1, setCodeSent: 0,
+    };
+    let current = from;
+    let loading: string | null = null;
+    watchdog.reset(w.now);
+    return new Promise<Outcome>((resolve) => {
+      const finish = (outcome: Outcome) => {
+        clearInterval(timer);
+        worker.onmessage = null;
+        worker.onerror = null;
+        resolve(outcome);
+      };
+      const timer = setInterval(() => {
+        w.now = performance.now();
+        const runaway = watchdog.check(w);
+        if (!runaway) return;
+        const what = loading ? `the top level of your ${loading} stage` : 'your stage';
+        const why = `${what} ran for ${Math.round(runaway.ms)} ms without finishing (a frame may take ${RUNAWAY_MS} ms): an endless loop?`;
+        finish({ kind: 'stopped', check: current, why, loading: loading !== null, ms: runaway.ms });
+      }, WATCH_INTERVAL_MS);
+      worker.onerror = (e) => {
+        e.preventDefault();
+        const why = `the check thread crashed while your code ran (${e.message || 'no message'}): too much memory?`;
+        finish({ kind: 'stopped', check: current, why, loading: loading !== null, ms: performance.now() - w.lastFrameAt });
+      };
+      worker.onmessage = ({ data }: MessageEvent<FromCheckThread>) => {
+        const now = performance.now();
+        switch (data.type) {
+          case 'loading':
+            loading = data.stage;
+            w.setCodeStage = STAGES.indexOf(data.stage as (typeof STAGES)[number]);
+            w.setCodeSent = now;
+            break;
+          case 'started':
+            loading = null;
+            w.setCodeStage = -1;
+            w.active = mask;
+            w.lastFrameAt = now;
+            current = data.check;
+            break;
+          case 'beat':
+            w.lastFrameAt = now;
+            break;
+          case 'done':
+            finish({ kind: 'done', results: data.results });
+            break;
+          case 'load-error':
+            finish({ kind: 'load-error', stage: data.stage, message: locatedText(data.error) });
+            break;
+          case 'failed':
+            finish({ kind: 'load-error', stage: stages.join(' and '), message: data.message });
+            break;
+        }
+      };
+      worker.postMessage({ type: 'check', lab, code, from } satisfies ToCheckThread);
+    });
+  }
+}
+
+function locatedText(e: { message: string; line?: number; column?: number; module?: string }): string {
+  const file = e.module === 'helpers' ? 'helpers.js' : 'the stage';
+  return e.line !== undefined ? `${e.message} (${file}, line ${e.line}${e.column !== undefined ? `, column ${e.column}` : ''})` : e.message;
+}

@@ -1,0 +1,109 @@
+// One lab's page: its instructions on the left, the running picture with the
+// checks under it in the middle, the code panel on the right. The picture is the
+// lab's own scene, animated in the render thread; the stages the lab does not ask
+// for run the reference unless the student switches theirs in. The checks run in
+// a thread of their own (checker.ts), on demand and after every Run that
+// compiled, and what passes is saved beside the code.
+import type { CheckResult } from '../../engine/lab-check';
+import { Presenter } from '../../engine/present';
+import { Renderer } from '../../engine/renderer';
+import { studentHost } from '../../engine/student-host';
+import type { StageHost } from '../../panel/host';
+import type { PanelHandle } from '../../panel/panel';
+import { h } from '../../ui/dom';
+import { OrbitControls } from '../../ui/orbit-controls';
+import { StatsOverlay } from '../../ui/overlay';
+import { labKey, type BuiltLab } from '../catalog';
+import type { LabChecker } from '../checker';
+import { LAB_CHECKS } from '../checks';
+import { loadProgress, progressOf, saveProgress } from '../progress';
+import type { LabPageControls } from './automation';
+import { renderInstructions } from './markdown';
+import { CheckList } from './results';
+
+const FIGURES = import.meta.glob('../*/figures/*.svg', { query: '?url', import: 'default', eager: true }) as Record<string, string>;
+const SIZE = { width: 640, height: 400 };
+
+export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChecker): Promise<LabPageControls> {
+  const key = labKey(lab);
+  const panelModule = import('../../panel/panel');
+  const renderer = new Renderer();
+  const canvas = h('canvas', { id: 'view', tabindex: 0, 'aria-label': `The lab's scene; drag to turn the camera` });
+  const presenter = new Presenter(canvas, renderer);
+  const info = await renderer.init(new URL('wasm/', document.baseURI).href, document.baseURI, self.crossOriginIsolated === true);
+  presenter.path = info.path;
+
+  const overlay = new StatsOverlay();
+  presenter.onPresent((frame, ms, time) => overlay.add(frame, ms, time));
+  const orbit = new OrbitControls(canvas);
+  orbit.onChange = (camera) => void renderer.set({ camera });
+  const loaded = await renderer.loadScene(lab.scene);
+  orbit.fit(loaded.bounds); // the view R goes back to
+  orbit.flush();
+  if (lab.view.camera) orbit.setCamera(lab.view.camera);
+  await renderer.set({ ...SIZE, background: [20, 23, 29], ...lab.view });
+
+  const checks = new CheckList(LAB_CHECKS.get(lab.number)!.checks, loadProgress(window.localStorage, key), () => void runChecks());
+  const text = h('article', { class: 'lab-text', id: 'lab-text' });
+  text.innerHTML = renderInstructions(lab.instructions, (name) => FIGURES[`../${key}/figures/${name}`]);
+  const picture = h('div', { class: 'lab-picture' }, h('div', { class: 'frame' }, canvas, overlay.element));
+  const codeSlot = h('div', { class: 'lab-code' });
+  root.append(
+    h('div', { class: 'lab-page' },
+      h('header', { class: 'lab-bar' }, h('a', { href: './labs.html', class: 'lab-back' }, '← All labs'),
+        h('h1', {}, `Lab ${lab.number} · ${lab.title}`), lab.paper ? h('span', { class: 'lab-paper' }, `the paper's ${lab.paper}`) : null),
+      text, h('section', { class: 'lab-work' }, picture, checks.element), codeSlot),
+  );
+
+  const host = studentHost(renderer, presenter);
+  let panel: PanelHandle | null = null;
+  let running: Promise<CheckResult[]> | null = null;
+  let again = false;
+  const runChecks = async (): Promise<CheckResult[]> => {
+    if (running) {
+      again = true; // one more run, with the code as it is then
+      return running;
+    }
+    checks.busy();
+    const stages = Object.fromEntries(lab.stages.map((s) => [s, panel!.getCode(s)]));
+    running = checker.check(lab.number, { stages, helpers: panel!.getCode('helpers') });
+    try {
+      const results = await running;
+      checks.results(results);
+      saveProgress(window.localStorage, key, progressOf(results));
+      return results;
+    } catch (error) {
+      checks.failed(error instanceof Error ? error.message : String(error));
+      throw error;
+    } finally {
+      running = null;
+      if (again) {
+        again = false;
+        void runChecks().catch(() => {});
+      }
+    }
+  };
+
+  const { mountPanel } = await panelModule;
+  panel = mountPanel(codeSlot, checkAfterRun(host, () => void runChecks().catch(() => {})), { lab: key, tab: lab.stages[0], starters: lab.starters });
+  return {
+    setCode: (stage, source) => panel!.setCode(stage as (typeof lab.stages)[number], source),
+    check: runChecks,
+  };
+}
+
+/** The host the panel runs code through, with the checks after every Run that compiled. */
+function checkAfterRun(host: StageHost, check: () => void): StageHost {
+  return {
+    async setCode(stage, source, helpers) {
+      const result = await host.setCode(stage, source, helpers);
+      if (result.ok) check();
+      return result;
+    },
+    useReference: (stage) => host.useReference(stage),
+    active: () => host.active(),
+    setContractCheck: (on) => host.setContractCheck(on),
+    compare: () => host.compare(),
+    on: (listener) => host.on(listener),
+  };
+}
