@@ -5,7 +5,7 @@
 // Each check poses a few probes with seeded transforms, runs the stage and the
 // reference on them, and compares every vertex; a failure shows both matrices.
 import type { Options, StageName } from '../engine/core';
-import { compareNumbers, numbersFinding, pictureFinding, show, type Check, type Finding } from '../engine/lab-check';
+import { compareNumbers, numbersFinding, show, type Check, type Finding } from '../engine/lab-check';
 import { buildScene, poseScene, setPose, type LabScene, type Pose, type Vec3 } from '../engine/lab-scene';
 
 const PROBE = {
@@ -77,27 +77,6 @@ export function sceneCheck(c: { id: string; title: string; stage: StageName; sce
         if (!last.pass) return last;
       }
       return last!;
-    },
-  };
-}
-
-/**
- * The lab's scene at time t, drawn to the end with the student's stage and with
- * the reference. A vertex a float's rounding away from the reference's may snap to
- * the next 1/256 pixel and move an edge over a pixel centre: a few pixels may differ.
- */
-export function pictureCheck(c: { id: string; title: string; stage: StageName; scene: LabScene; t: number; options: Options; allowed: number }): Check {
-  return {
-    id: c.id,
-    title: c.title,
-    run(runner) {
-      runner.set({ width: 240, height: 150, background: [20, 23, 29], debug: 'none', ...c.options });
-      buildScene(runner.core, c.scene);
-      poseScene(runner.core, c.scene, c.t);
-      const yours = runner.run(true, 'raster');
-      const reference = runner.run(false, 'raster');
-      const compared = `the picture of the lab's scene at t = ${c.t} s, drawn to the end after your ${c.stage} stage, against the reference's`;
-      return pictureFinding(compared, yours.width, yours.height, yours.pixels, reference.pixels, c.allowed);
     },
   };
 }

@@ -5,7 +5,8 @@ import type { LabChecks } from '../../engine/lab-check';
 import { between, seeded } from '../../engine/lab-check';
 import { pose, type LabScene, type Pose, type Vec3 } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
-import { pictureCheck, probeCheck, sceneCheck, vec } from '../transform-checks';
+import { pictureCheck } from '../scene-checks';
+import { probeCheck, sceneCheck, vec } from '../transform-checks';
 
 export const scene: LabScene = {
   shape: 'tetrahedron',

@@ -4,7 +4,8 @@
 import { between, seeded, type LabChecks } from '../../engine/lab-check';
 import { pose, type LabScene, type Pose, type Vec3 } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
-import { pictureCheck, probeCheck, sceneCheck, vec } from '../transform-checks';
+import { pictureCheck } from '../scene-checks';
+import { probeCheck, sceneCheck, vec } from '../transform-checks';
 
 export const scene: LabScene = {
   shape: 'cube',

@@ -2,7 +2,8 @@
 // transform, back-face culling, the painter's algorithm and flat shading, on a
 // row of turning cubes drawn without a z-buffer, so the draw order is all that
 // decides which face is in front.
-import { between, compareNumbers, numbersFinding, pictureFinding, seeded, show, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
+import { between, compareNumbers, numbersFinding, seeded, show, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
+import { pictureCheck } from '../scene-checks';
 import type { LabRunner, Snapshot } from '../../engine/lab-runner';
 import { buildScene, poseScene, type LabScene, type Vec3 } from '../../engine/lab-scene';
 import type { CameraOptions, SetOptions } from '../../engine/protocol';
@@ -121,14 +122,6 @@ function faceColours(yours: Snapshot, reference: Snapshot, camera: string): Find
     (i) => `triangle ${reference.visible[Math.floor(i / 3)]} ${'rgb'[i % 3]} for ${camera}`, [yours.faceColors.length, reference.faceColors.length]);
 }
 
-function picture(runner: LabRunner): Finding {
-  runner.set({ ...FLAT, ...view });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 2.2);
-  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
-  const compared = "the lab's picture with the z-buffer off, drawn to the end after your view stage, against the reference's";
-  return pictureFinding(compared, yours.width, yours.height, yours.pixels, reference.pixels, 12);
-}
 
 export const lab: LabChecks = {
   number: 4,
@@ -142,6 +135,7 @@ export const lab: LabChecks = {
     throughCameras('no-culling', 'Every face kept when culling is off', 404, { zbuffer: true, cull: false }, sameSet('culling off')),
     throughCameras('painter', "The painter's order", 405, { zbuffer: false, cull: true }, backToFront),
     throughCameras('flat-colours', 'Flat shading', 406, { zbuffer: true, cull: true }, faceColours),
-    { id: 'picture', title: 'The picture', run: picture },
+    pictureCheck({ id: 'picture', title: 'The picture', scene, t: 2.2, options: { ...FLAT, ...view }, allowed: 12,
+      compared: "the lab's picture with the z-buffer off, drawn to the end after your view stage, against the reference's" }),
   ],
 };

@@ -5,7 +5,7 @@
 import { between, seeded, type LabChecks } from '../../engine/lab-check';
 import type { LabScene, Vec3 } from '../../engine/lab-scene';
 import type { CameraOptions, SetOptions } from '../../engine/protocol';
-import { pictureCheck } from '../transform-checks';
+import { pictureCheck } from '../scene-checks';
 import { matrixCheck, orbitCheck, screenCheck, type Drag, type Shot } from './camera-checks';
 
 export const scene: LabScene = {

@@ -4,8 +4,9 @@
 // stage covers against what the reference covers, triangle by triangle, and on
 // meshes how many triangles covered each pixel (a fill rule covers each once).
 import { between, pictureFinding, seeded, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
+import { pictureCheck } from '../scene-checks';
 import type { LabRunner } from '../../engine/lab-runner';
-import { buildScene, poseScene, type LabScene } from '../../engine/lab-scene';
+import type { LabScene } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { H, W, cornersText, countPicture, coverage, loadTriangles, type Mask, type Tri } from '../raster-checks';
 
@@ -148,13 +149,6 @@ function acrossTheEdges(): { tri: Tri; name: string }[] {
   ];
 }
 
-function picture(runner: LabRunner): Finding {
-  runner.set({ ...view, width: 240, height: 150, background: [20, 23, 29], debug: 'none' });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 1.1);
-  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
-  return pictureFinding("the lab's teapot, flat shaded, drawn by your raster stage against the reference's DDA", yours.width, yours.height, yours.pixels, reference.pixels, 12);
-}
 
 export const lab: LabChecks = {
   number: 6,
@@ -164,6 +158,7 @@ export const lab: LabChecks = {
     { id: 'shared-edges', title: 'Shared edges covered once', run: sharedEdges },
     perTriangle('hard-cases', 'The hard cases', 'hard cases (named in the report)', hardCases),
     perTriangle('framebuffer-edges', 'Cut at the framebuffer', 'triangles reaching past the framebuffer', acrossTheEdges),
-    { id: 'picture', title: 'The picture', run: picture },
+    pictureCheck({ id: 'picture', title: 'The picture', scene, t: 1.1, options: view, allowed: 12,
+      compared: "the lab's teapot, flat shaded, drawn by your raster stage against the reference's DDA" }),
   ],
 };

@@ -2,8 +2,9 @@
 // that pass through each other, which no drawing order can show right: the
 // z-buffer keeps, at every pixel, the nearest surface drawn there so far.
 import { between, compareNumbers, numbersFinding, pictureFinding, seeded, type Finding, type LabChecks } from '../../engine/lab-check';
+import { pictureCheck } from '../scene-checks';
 import type { LabRunner } from '../../engine/lab-runner';
-import { buildScene, poseScene, type LabScene } from '../../engine/lab-scene';
+import type { LabScene } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { H, W, loadTriangles, type Tri } from '../raster-checks';
 
@@ -103,13 +104,6 @@ function coplanar(): Tri[] {
   ];
 }
 
-function scenePicture(runner: LabRunner): Finding {
-  runner.set({ ...view, width: 240, height: 150, background: [20, 23, 29], debug: 'none' });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 1.6);
-  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
-  return pictureFinding("the lab's cubes, through each other, drawn by your raster stage against the reference's", yours.width, yours.height, yours.pixels, reference.pixels, 12);
-}
 
 export const lab: LabChecks = {
   number: 7,
@@ -120,7 +114,8 @@ export const lab: LabChecks = {
     { id: 'any-order', title: 'The same picture in any order', run: anyOrder },
     { id: 'interpenetrating', title: 'Triangles through each other', run: picturesOf('your picture of two triangles that pass through each other against the reference\'s', crossing) },
     { id: 'coplanar', title: 'Ties go to the first drawn', run: picturesOf('your picture of a quad and a triangle on the same plane, drawn after it, against the reference\'s', coplanar) },
-    { id: 'picture', title: 'The picture', run: scenePicture },
+    pictureCheck({ id: 'picture', title: 'The picture', scene, t: 1.6, options: view, allowed: 12,
+      compared: "the lab's cubes, through each other, drawn by your raster stage against the reference's" }),
   ],
 };
 

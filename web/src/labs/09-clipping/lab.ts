@@ -5,8 +5,9 @@
 // near-plane and far-off-screen hard cases of the pipeline's own suite
 // (web/src/labs/hard-case-scenes.js) with the student's stage and the reference's.
 import { between, pictureFinding, seeded, show, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
+import { pictureCheck } from '../scene-checks';
 import type { LabRunner } from '../../engine/lab-runner';
-import { buildScene, poseScene, type LabScene, type Vec3 } from '../../engine/lab-scene';
+import type { LabScene, Vec3 } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { loadHardCase, worstCase } from '../hard-case-checks';
 import { shadedPictureFinding } from '../shading-checks';
@@ -133,13 +134,6 @@ function outcodes(runner: LabRunner): Finding {
 
 const corners = (points: number[][], t: number) => points.slice(3 * t, 3 * t + 3).map((p) => `(${p.map(show).join(', ')})`).join(' ');
 
-function picture(runner: LabRunner): Finding {
-  runner.set({ ...view, width: 240, height: 150, background: [20, 23, 29], debug: 'none' });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 2.4);
-  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
-  return pictureFinding("the lab's cubes going round the eye, cut by the near plane, drawn after your screen stage, against the reference's", yours.width, yours.height, yours.pixels, reference.pixels, 12);
-}
 
 export const lab: LabChecks = {
   number: 9,
@@ -150,6 +144,7 @@ export const lab: LabChecks = {
     { id: 'attributes', title: 'Colours on the cut', run: attributes },
     { id: 'outcodes', title: 'Outcodes: whole triangles rejected', run: outcodes },
     casePictures('guard-band', 'Far off screen: the guard band', 'triangles with corners up to 10^7 pixels off screen', () => Object.entries(FAR_OFF_SCREEN).map(([name, s]) => ({ name, scene: s })), FLAT),
-    { id: 'picture', title: 'The picture', run: picture },
+    pictureCheck({ id: 'picture', title: 'The picture', scene, t: 2.4, options: view, allowed: 12,
+      compared: "the lab's cubes going round the eye, cut by the near plane, drawn after your screen stage, against the reference's" }),
   ],
 };

@@ -7,8 +7,9 @@
 import { between, seeded, show, type Finding, type LabChecks } from '../../engine/lab-check';
 import type { Material } from '../../engine/core';
 import type { LabRunner } from '../../engine/lab-runner';
-import { buildScene, IDENTITY, pose, poseScene, setPose, type LabScene, type Pose } from '../../engine/lab-scene';
+import { IDENTITY, pose, setPose, type LabScene, type Pose } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
+import { drawScene } from '../scene-checks';
 import { shadedPictureFinding, withMaterial } from '../shading-checks';
 
 export const scene: LabScene = {
@@ -114,10 +115,7 @@ function receding(runner: LabRunner): Finding {
 }
 
 function picture(runner: LabRunner): Finding {
-  runner.set({ ...PHONG, ...view });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 1.7);
-  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
+  const { yours, reference } = drawScene(runner, scene, 1.7, { ...PHONG, ...view });
   const compared = "the lab's tori, lit per pixel by your raster stage, against the reference's";
   const finding = shadedPictureFinding(compared, yours.width, yours.height, yours.pixels, reference.pixels, LEVELS, ALLOWED);
   return { ...finding, detail: `${finding.detail}; ${highlights(yours.pixels, reference.pixels, yours.width)}` };

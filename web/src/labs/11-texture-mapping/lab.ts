@@ -3,9 +3,10 @@
 // nearest or bilinear, coordinates outside [0, 1] wrapped by repeat or clamp.
 import { compareNumbers, numbersFinding, type Finding, type LabChecks } from '../../engine/lab-check';
 import type { LabRunner } from '../../engine/lab-runner';
-import { buildScene, poseScene, type LabScene } from '../../engine/lab-scene';
+import type { LabScene } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { grazingPlane, shiftedQuad } from '../hard-case-scenes.js';
+import { drawScene } from '../scene-checks';
 import { LIT, UNLIT, closePicturesFinding, drawBoth, loadViewMesh, picture, pixelName, quad, seededTexture, texelNumbers, uTexture, type ViewMesh } from '../texture-checks';
 
 export const scene: LabScene = {
@@ -66,11 +67,8 @@ function texelCheck(what: string, mesh: ViewMesh, wrap: Sampler['wrap'], texels:
 
 function scenePicture(runner: LabRunner): Finding {
   runner.core.makeTexture('checker', 256);
-  runner.set({ ...view, ...LIT, width: 240, height: 150, background: [20, 23, 29], debug: 'none' });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 1.3);
-  const { yours, reference } = drawBoth(runner);
-  return closePicturesFinding("the lab's cube, checker texture, bilinear and repeat, lit, drawn by your raster stage against the reference's", 240, 150, yours, reference, LEVELS, 8);
+  const { yours, reference } = drawScene(runner, scene, 1.3, { ...view, ...LIT });
+  return closePicturesFinding("the lab's cube, checker texture, bilinear and repeat, lit, drawn by your raster stage against the reference's", yours.width, yours.height, yours.pixels, reference.pixels, LEVELS, 8);
 }
 
 export const lab: LabChecks = {

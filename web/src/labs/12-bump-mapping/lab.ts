@@ -2,8 +2,9 @@
 // height map. The surface is not moved; only the light sees the bumps.
 import { type Finding, type LabChecks } from '../../engine/lab-check';
 import type { Edit, LabRunner } from '../../engine/lab-runner';
-import { buildScene, poseScene, type LabScene } from '../../engine/lab-scene';
+import type { LabScene } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
+import { drawScene } from '../scene-checks';
 import { BACKGROUND, LIT, isBackground, closePicturesFinding, drawBoth, loadViewMesh, quad, type Point, type ViewMesh } from '../texture-checks';
 
 export const scene: LabScene = {
@@ -100,11 +101,8 @@ function flat(runner: LabRunner): Finding {
 
 function scenePicture(runner: LabRunner): Finding {
   bricks(runner);
-  runner.set({ ...view, ...LIT, width: 240, height: 150, background: [20, 23, 29], debug: 'none' });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 1.1);
-  const { yours, reference } = drawBoth(runner);
-  return closePicturesFinding("the lab's sphere, bricks, drawn by your raster stage against the reference's", 240, 150, yours, reference, LEVELS, 24);
+  const { yours, reference } = drawScene(runner, scene, 1.1, { ...view, ...LIT });
+  return closePicturesFinding("the lab's sphere, bricks, drawn by your raster stage against the reference's", yours.width, yours.height, yours.pixels, reference.pixels, LEVELS, 24);
 }
 
 export const lab: LabChecks = {

@@ -5,8 +5,10 @@
 // rule is at stake, each triangle is also drawn alone and the check counts how
 // many triangles covered each pixel: exactly one inside a mesh.
 import { pictureFinding, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
+import { loadHardCase, worstCase } from '../hard-case-checks';
+import { pictureCheck } from '../scene-checks';
 import type { LabRunner } from '../../engine/lab-runner';
-import { buildScene, IDENTITY, poseScene, setPose, type LabScene } from '../../engine/lab-scene';
+import type { LabScene } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { H, W, countPicture, loadTriangles, only, type Tri } from '../raster-checks';
 import {
@@ -37,28 +39,6 @@ interface Case {
 
 const named = (cases: Record<string, Scene>, prefix = ''): Case[] => Object.entries(cases).map(([name, scene]) => ({ name: prefix + name, scene }));
 
-/** Loads a hard-case scene where it was given (loading centres a mesh: the pose puts it back), flat, with the z-buffer. */
-function loadScene(runner: LabRunner, s: Scene): void {
-  const positions = new Float32Array(s.points.flatMap((p) => [p[0], p[1], p[2] ?? 0]));
-  runner.core.loadMesh({ positions, indices: Uint32Array.from(s.indices) });
-  setPose(runner.core, 0, IDENTITY);
-  runner.set({
-    width: s.width, height: s.height, camera: s.camera, shading: 'flat', raster: 'halfspace', zbuffer: true, cull: false,
-    debug: 'none', background: [0, 0, 0],
-  });
-}
-
-/** The finding of the scene that went worst, standing for all of them (its pictures shown). */
-function worstCase(compared: string, results: { name: string; finding: Finding }[]): Finding {
-  const rank = (f: Finding) => (f.pass ? -1 : f.numbers.differing ?? 0);
-  const worst = results.reduce((w, r) => (rank(r.finding) > rank(w.finding) ? r : w));
-  const failed = results.filter((r) => !r.finding.pass);
-  const detail = failed.length === 0
-    ? `all ${results.length} scenes as the reference draws them`
-    : `${failed.length} of ${results.length} scenes differ (${failed.map((r) => r.name).join('; ')}); the worst is ${worst.name}: ${worst.finding.detail}`;
-  return { ...worst.finding, pass: failed.length === 0, compared, detail, numbers: { ...worst.finding.numbers, scenes: results.length, failing: failed.length } };
-}
-
 /** Each scene drawn whole, by the student's stage and the reference's: the same pictures, to the pixel. */
 function samePictures(id: string, title: string, what: string, cases: () => Case[]): Check {
   return {
@@ -66,7 +46,7 @@ function samePictures(id: string, title: string, what: string, cases: () => Case
     title,
     run(runner): Finding {
       const results = cases().map(({ name, scene: s }) => {
-        loadScene(runner, s);
+        loadHardCase(runner, s, {});
         const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
         return { name, finding: pictureFinding(name, s.width, s.height, yours.pixels, reference.pixels, 0) };
       });
@@ -93,7 +73,7 @@ function sharedEdges(runner: LabRunner): Finding {
     ...SLIVER_PAIRS.map(({ scene: s }, k) => ({ name: `sliver pair ${k + 1} on a line of centres`, scene: s })),
   ];
   const results = cases.map(({ name, scene: s }) => {
-    loadScene(runner, s);
+    loadHardCase(runner, s, {});
     const yours = coverCounts(runner, true, s), reference = coverCounts(runner, false, s);
     let twice = 0, gaps = 0, differing = 0;
     for (let p = 0; p < yours.length; p++) {
@@ -127,13 +107,6 @@ function acrossTheEdges(runner: LabRunner): Finding {
   return pictureFinding(`your picture of 4 triangles reaching past the sides of a ${W}x${H} framebuffer, in front of one over all of it, against the reference's`, W, H, yours.pixels, reference.pixels, 0);
 }
 
-function picture(runner: LabRunner): Finding {
-  runner.set({ ...view, width: 240, height: 150, background: [20, 23, 29], debug: 'none' });
-  buildScene(runner.core, scene);
-  poseScene(runner.core, scene, 0.8);
-  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
-  return pictureFinding("the lab's teapots drawn by your raster stage against the reference's", yours.width, yours.height, yours.pixels, reference.pixels, 0);
-}
 
 export const lab: LabChecks = {
   number: 14,
@@ -159,7 +132,8 @@ export const lab: LabChecks = {
       { name: 'planes apart, the nearer drawn first', scene: planesApart(true) },
       { name: 'planes apart, the farther drawn first', scene: planesApart(false) },
     ]),
-    { id: 'picture', title: 'The picture', run: picture },
+    pictureCheck({ id: 'picture', title: 'The picture', scene, t: 0.8, options: view, allowed: 0,
+      compared: "the lab's teapots drawn by your raster stage against the reference's" }),
   ],
 };
 
