@@ -310,3 +310,10 @@ test('dist/ on a static host without COOP/COEP: frames by transfer, the bunny re
   expect(s.presentedFrames).toBeLessThanOrEqual(s.renderedFrames);
   expect(pageErrors).toEqual([]);
 });
+
+test('the demo leads to the labs', async ({ page }) => {
+  await openEasel(page);
+  await page.getByRole('link', { name: /The labs/ }).click();
+  await expect(page).toHaveURL(/labs\.html$/);
+  await expect(page.locator('.lab-card')).toHaveCount(14);
+});

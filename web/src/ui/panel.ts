@@ -108,7 +108,7 @@ export class Panel {
     this.element = h(
       'aside',
       { class: 'panel' },
-      h('header', { class: 'brand' }, h('h1', {}, 'Easel'), h('p', {}, 'A 3D pipeline, stage by stage')),
+      h('header', { class: 'brand' }, h('h1', {}, 'Easel'), h('p', {}, 'A 3D pipeline, stage by stage'), h('a', { class: 'labs-link', href: './labs.html' }, 'The labs: build it yourself →')),
       section('Model', h('div', { class: 'row' }, this.modelSelect), h('div', { class: 'row' }, openButton, this.fileInput), this.modelInfo),
       section('Shading', this.radioGroup('shading', SHADINGS.map((s) => [s, SHADING_LABELS[s]]), 3)),
       // At most three a row, the rows as even as they go: four make two by two.
