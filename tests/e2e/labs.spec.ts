@@ -28,7 +28,7 @@ const LABS = [
   { number: 8, key: '08-gouraud-shading', stage: 'view', checks: 4 },
   { number: 9, key: '09-clipping', stage: 'screen', checks: 6 },
   { number: 10, key: '10-phong-shading', stage: 'raster', checks: 4 },
-  { number: 11, key: '11-texture-mapping', stage: 'raster', checks: 7 },
+  { number: 11, key: '11-texture-mapping', stage: 'raster', checks: 8 },
   { number: 12, key: '12-bump-mapping', stage: 'raster', checks: 6 },
   { number: 13, key: '13-performance', stage: 'raster', checks: 3 },
   { number: 14, key: '14-robustness', stage: 'raster', checks: 8 },

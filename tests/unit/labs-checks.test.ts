@@ -25,9 +25,17 @@ beforeAll(async () => {
   core = new EaselCore(await loadModule());
 });
 
+// The model files as the site serves them (models/index.json, written by the models script).
+const MODELS = path.join(root, 'web/public/models');
+const modelIndex: { name: string; url: string }[] = JSON.parse(fs.readFileSync(path.join(MODELS, 'index.json'), 'utf8'));
+
 async function check(lab: number, source: string): Promise<CheckResult[]> {
   const checks = LAB_CHECKS.get(lab)!;
   const runner = new LabRunner(core);
+  for (const name of checks.models ?? []) {
+    const entry = modelIndex.find((m) => m.name === name)!;
+    runner.models.set(name, fs.readFileSync(path.join(MODELS, '..', entry.url)));
+  }
   for (const stage of checks.stages) {
     const error = await runner.load(stage, source, HELPERS, dataLoader);
     if (error) throw new Error(`${stage} did not load: ${error.message} (line ${error.line})`);

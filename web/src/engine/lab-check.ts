@@ -51,6 +51,9 @@ export interface LabChecks {
   checks: readonly Check[];
   /** What the student's stage may not read during the checks: what the lab asks it to work out. */
   hide?: Hide;
+  /** Model files the checks draw, by their name in the deployment's models/index.json;
+   * whoever runs the checks hands their bytes to the runner first (LabRunner.models). */
+  models?: readonly string[];
 }
 
 // ---- seeded inputs ----------------------------------------------------------

@@ -53,6 +53,8 @@ export class LabRunner {
   private readonly frame: StageFrame;
   private readonly own = new Map<number, { fn: StudentStage; modules: StageModules; exports: Record<string, unknown> }>();
   private hide: Hide | null = null;
+  /** The bytes of the model files the lab's checks load, by name (LabChecks.models). */
+  readonly models = new Map<string, Uint8Array>();
 
   /** `beat` hears the end of every frame: the watchdog's sign of life. */
   constructor(core: EaselCore, private readonly beat: () => void = () => {}) {
@@ -71,6 +73,13 @@ export class LabRunner {
   /** What the student's module for `stage` exports (a lab may ask for functions beside the stage); empty when none is loaded. */
   exports(stage: StageName): Record<string, unknown> {
     return this.own.get(STAGES.indexOf(stage))?.exports ?? {};
+  }
+
+  /** Loads a model file the runner was handed, centred as the page loads it. */
+  loadModel(name: string): void {
+    const bytes = this.models.get(name);
+    if (!bytes) throw new Error(`the model '${name}' is not in this deployment (npm run models brings it in)`);
+    this.core.loadModel(bytes);
   }
 
   /** No student stages: every stage on the reference until the next load. */

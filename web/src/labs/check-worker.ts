@@ -6,15 +6,18 @@
 import { EaselCore, type StageName } from '../engine/core';
 import { runChecks, type CheckResult } from '../engine/lab-check';
 import { LabRunner } from '../engine/lab-runner';
+import { fetchBytes, fetchModelIndex } from '../engine/models';
 import type { FromCheckThread, ToCheckThread } from './check-protocol';
 import { LAB_CHECKS } from './checks';
 
 const scope = self as unknown as { postMessage(m: FromCheckThread, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToCheckThread>) => void) | null };
 const BEAT: FromCheckThread = { type: 'beat' };
 let runner: LabRunner | null = null;
+let pageBase = ''; // the site, where models/index.json lists the model files
 
 scope.onmessage = ({ data }) => {
   if (data.type === 'init') {
+    pageBase = new URL('../', data.wasmBase).href;
     EaselCore.create(data.wasmBase, false).then(
       (c) => {
         runner = new LabRunner(c, () => scope.postMessage(BEAT));
@@ -32,6 +35,7 @@ async function check(m: Extract<ToCheckThread, { type: 'check' }>): Promise<void
     return;
   }
   runner.forget();
+  await fetchModels(runner, lab.models ?? []);
   for (const stage of lab.stages) {
     scope.postMessage({ type: 'loading', stage });
     const error = await runner.load(stage as StageName, m.code.stages[stage] ?? '', m.code.helpers);
@@ -44,6 +48,18 @@ async function check(m: Extract<ToCheckThread, { type: 'check' }>): Promise<void
     scope.postMessage({ type: 'started', check: lab.checks.findIndex((c) => c.id === id) }),
   );
   scope.postMessage({ type: 'done', results }, pictures(results));
+}
+
+/** The model files a lab's checks draw, fetched once from the site (a missing one fails only the checks that draw it). */
+async function fetchModels(runner: LabRunner, names: readonly string[]): Promise<void> {
+  const wanted = names.filter((name) => !runner.models.has(name));
+  if (!wanted.length) return;
+  const index = await fetchModelIndex(pageBase);
+  for (const name of wanted) {
+    const entry = index.find((e) => e.name === name);
+    const bytes = entry ? await fetchBytes(new URL(entry.url, pageBase)).catch(() => null) : null;
+    if (bytes) runner.models.set(name, bytes);
+  }
 }
 
 function pictures(results: CheckResult[]): Transferable[] {

@@ -71,8 +71,21 @@ function scenePicture(runner: LabRunner): Finding {
   return closePicturesFinding("the lab's cube, checker texture, bilinear and repeat, lit, drawn by your raster stage against the reference's", yours.width, yours.height, yours.pixels, reference.pixels, LEVELS, 8);
 }
 
+// Spot's own unwrap: seams, islands of every size and slant, under the checker (its
+// painted texture would need a PNG decoder wherever the checks run, Node included).
+const SPOT: SetOptions = { ...view, ...LIT, width: 320, height: 240, camera: { eye: [1.5, 0.9, 1.9], target: [0, 0, 0] } };
+
+function spotPicture(runner: LabRunner): Finding {
+  runner.loadModel('spot');
+  runner.core.makeTexture('checker', 256);
+  runner.set({ ...SPOT, background: [20, 23, 29], debug: 'none' });
+  const { yours, reference } = drawBoth(runner);
+  return closePicturesFinding("Spot the cow (5,856 triangles, her own texture coordinates) under the checker, bilinear and repeat, lit, drawn by your raster stage against the reference's", 320, 240, yours, reference, LEVELS, 12);
+}
+
 export const lab: LabChecks = {
   number: 11,
+  models: ['spot'],
   stages: ['raster'],
   checks: [
     { id: 'perspective', title: 'A plane at a grazing angle', run: texelCheck('a plane 89.9 degrees from the view direction, 200 units deep, within 2 texels', grazingPlane() as ViewMesh, 'clamp', 2) },
@@ -81,6 +94,7 @@ export const lab: LabChecks = {
     { id: 'repeat', title: 'Repeat, below zero too', run: quadCheck('the texture over and over', -1.3, 1.7, { filter: 'nearest', wrap: 'repeat' }, 24) },
     { id: 'clamp', title: 'Clamp to the edge', run: quadCheck('the edge texels outside [0, 1]', -0.6, 1.4, { filter: 'bilinear', wrap: 'clamp' }, 12) },
     { id: 'precision', title: 'Coordinates near 10 000', run: texelCheck('u from 10000.125 to 10000.875, within 1 texel', shiftedQuad(1e4) as ViewMesh, 'repeat', 1) },
+    { id: 'spot', title: 'Spot', run: spotPicture },
     { id: 'picture', title: 'The picture', run: scenePicture },
   ],
 };
