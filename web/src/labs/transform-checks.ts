@@ -5,8 +5,8 @@
 // Each check poses a few probes with seeded transforms, runs the stage and the
 // reference on them, and compares every vertex; a failure shows both matrices.
 import type { Options, StageName } from '../engine/core';
-import { compareNumbers, numbersFinding, show, type Check, type Finding } from '../engine/lab-check';
-import { buildScene, poseScene, setPose, type LabScene, type Pose, type Vec3 } from '../engine/lab-scene';
+import { between, compareNumbers, numbersFinding, seeded, show, type Check, type Finding } from '../engine/lab-check';
+import { buildScene, pose, poseScene, setPose, type LabScene, type Pose, type Vec3 } from '../engine/lab-scene';
 
 const PROBE = {
   positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1]),
@@ -15,6 +15,19 @@ const PROBE = {
 const AXES = ['x', 'y', 'z'];
 // float32 arithmetic in two orders: a few ulps of numbers up to about 10.
 const TOLERANCE = 1e-4;
+
+const PROBES = 4;
+
+/** Seeded poses for a probe check: each of the probes gets `make(random)`. */
+export function poses(seed: number, make: (random: () => number) => Partial<Pose>): () => Pose[] {
+  return () => {
+    const random = seeded(seed);
+    return Array.from({ length: PROBES }, () => pose(make(random)));
+  };
+}
+
+export const angle = (random: () => number) => between(random, -180, 180);
+export const vec3 = (f: () => number): Vec3 => [f(), f(), f()];
 
 export interface ProbeCheck {
   id: string;

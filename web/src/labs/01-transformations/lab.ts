@@ -1,12 +1,11 @@
 // Lab 1, Transformations (the paper's A1): the object stage, written by the
 // student from the matrices up. Four tetrahedra move in wireframe, drawn by the
 // Canvas 2D raster: one grows and shrinks, one glides, one spins, one tumbles.
-import type { LabChecks } from '../../engine/lab-check';
-import { between, seeded } from '../../engine/lab-check';
-import { pose, type LabScene, type Pose, type Vec3 } from '../../engine/lab-scene';
+import { between, type LabChecks } from '../../engine/lab-check';
+import type { LabScene, Vec3 } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { pictureCheck } from '../scene-checks';
-import { probeCheck, sceneCheck, vec } from '../transform-checks';
+import { angle, poses, probeCheck, sceneCheck, vec, vec3 } from '../transform-checks';
 
 export const scene: LabScene = {
   shape: 'tetrahedron',
@@ -24,18 +23,6 @@ export const view: SetOptions = {
   camera: { eye: [0, 1.6, 7.5], target: [0, 0, 0] },
 };
 
-const PROBES = 4;
-
-/** Seeded poses: each of the probes gets `make(random)`. */
-function poses(seed: number, make: (random: () => number) => Partial<Pose>): () => Pose[] {
-  return () => {
-    const random = seeded(seed);
-    return Array.from({ length: PROBES }, () => pose(make(random)));
-  };
-}
-
-const angle = (random: () => number) => between(random, -180, 180);
-const vec3 = (f: () => number): Vec3 => [f(), f(), f()];
 // Uneven, sometimes mirrored, never flat.
 const factor = (random: () => number) => (random() < 0.25 ? -1 : 1) * between(random, 0.3, 2.5);
 

@@ -1,11 +1,11 @@
 // Lab 3, World space (the paper's A3): the world stage. Cubes turn in place (the
 // object stage's rotation, the reference's here) while the world stage carries them
 // around the scene's origin: the two rotations, told apart.
-import { between, seeded, type LabChecks } from '../../engine/lab-check';
-import { pose, type LabScene, type Pose, type Vec3 } from '../../engine/lab-scene';
+import { between, type LabChecks } from '../../engine/lab-check';
+import type { LabScene, Pose, Vec3 } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { pictureCheck } from '../scene-checks';
-import { probeCheck, sceneCheck, vec } from '../transform-checks';
+import { angle, poses, probeCheck, sceneCheck, vec, vec3 } from '../transform-checks';
 
 export const scene: LabScene = {
   shape: 'cube',
@@ -25,17 +25,6 @@ export const view: SetOptions = {
   camera: { eye: [0, 3.1, 5.4], target: [0, 0, 0] },
 };
 
-const PROBES = 4;
-
-function poses(seed: number, make: (random: () => number) => Partial<Pose>): () => Pose[] {
-  return () => {
-    const random = seeded(seed);
-    return Array.from({ length: PROBES }, () => pose(make(random)));
-  };
-}
-
-const angle = (random: () => number) => between(random, -180, 180);
-const vec3 = (f: () => number): Vec3 => [f(), f(), f()];
 const offset = (random: () => number): Vec3 => vec3(() => between(random, -3, 3));
 const world = (p: Pose) => `world rotate ${vec(p.worldRotate)}, translate ${vec(p.worldTranslate)}`;
 const both = (p: Pose) => `object scale ${vec(p.scale)}, rotate ${vec(p.rotate)}, translate ${vec(p.translate)}; ${world(p)}`;

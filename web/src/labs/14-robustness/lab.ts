@@ -8,29 +8,15 @@ import { pictureFinding, type Check, type Finding, type LabChecks } from '../../
 import { loadHardCase, worstCase } from '../hard-case-checks';
 import { pictureCheck } from '../scene-checks';
 import type { LabRunner } from '../../engine/lab-runner';
-import type { LabScene } from '../../engine/lab-scene';
-import type { SetOptions } from '../../engine/protocol';
 import { H, W, countPicture, loadTriangles, only, type Tri } from '../raster-checks';
 import {
   COPLANAR, DEGENERATE, FAN, FAR_OFF_SCREEN, GRIDS, NEAR_PLANE, nearPlaneTogether, perspectiveSubpixel, planesApart,
   randomSubpixel, SLIVER_PAIRS, viewScene, type Scene,
 } from '../hard-case-scenes.js';
 
-export const scene: LabScene = {
-  shape: 'teapot',
-  objects: [
-    { scale: [0.8, 0.8, 0.8], translate: [-0.95, 0, 0], spin: [0, 30, 0] },
-    { scale: [0.8, 0.8, 0.8], translate: [0.95, 0, 0], spin: [20, -25, 0] },
-  ],
-};
-
-export const view: SetOptions = {
-  shading: 'flat',
-  raster: 'halfspace',
-  zbuffer: true,
-  cull: true,
-  camera: { eye: [0, 1.0, 3.3], target: [0, 0.35, 0] },
-};
+// The live scene is lab 13's two teapots: the raster stage made fast there is made exact here.
+import { scene, view } from '../13-performance/lab';
+export { scene, view };
 
 interface Case {
   name: string;
