@@ -2,9 +2,10 @@
 // `npm test` after scripts/setup.sh: unit tests (Vitest), the production build
 // (Vite: dist/ is what the end-to-end tests serve statically), then end-to-end tests
 // (Playwright, Debian's Chromium). Counts come from each runner's JSON report, and
-// the last line printed is the sum over both runners:
+// the last line printed is the sum over both runners (skips, such as a model file
+// this machine lacks, are counted on the line before it):
 //
-//   N passed, N failed[, N skipped]
+//   N passed, N failed
 //
 // The exit code is non-zero on any failure. A runner that crashed or wrote no report,
 // or a failed build, counts as one failure. Reports stay in test-results/reports/.
@@ -169,6 +170,6 @@ if (!hasSpecs(path.join(root, 'tests/e2e'))) {
   }
 }
 
-console.log(`\ntest: ${notes.join('; ')}`);
-console.log(`${total.passed} passed, ${total.failed} failed${total.skipped ? `, ${total.skipped} skipped` : ''}`);
+console.log(`\ntest: ${notes.join('; ')}${total.skipped ? `; ${total.skipped} skipped in all` : ''}`);
+console.log(`${total.passed} passed, ${total.failed} failed`);
 process.exit(total.failed ? 1 : 0);
