@@ -104,6 +104,50 @@ test('a stage that never returns fails its checks, and the lab page goes on', as
   await expect.poll(() => canvasHash(page), { timeout: 5000 }).not.toBe(before);
 });
 
+test("lab 5: dragging the picture turns the camera by the student's orbit(), and by the page's where theirs fails", async ({ page, pageErrors, staticURL }) => {
+  const LAB5 = LABS[4];
+  await openLab(page, staticURL, LAB5.key);
+  const note = page.locator('#drag-note');
+  const azimuth = () => page.evaluate(() => {
+    const { eye, target } = window.easelLabs.page!.camera();
+    return (Math.atan2(eye[0] - target[0], eye[2] - target[2]) * 180) / Math.PI;
+  });
+  const box = (await page.locator('#view').boundingBox())!;
+  const dragRight = async (px: number) => {
+    const before = await azimuth();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + px, box.y + box.height / 2, { steps: 5 });
+    await page.mouse.up();
+    return before;
+  };
+  const turnedBy = async (px: number, degrees: number) => {
+    const before = await dragRight(px);
+    await expect.poll(async () => Math.round(((await azimuth()) - before) * 1e6) / 1e6).toBe(degrees);
+  };
+  await expect(note).toContainText("the page's orbit; yours takes over once your screen stage runs");
+
+  // The solution's orbit turns the camera as the page's would: 0.5 degrees a pixel, back.
+  const right = solution(5);
+  await runAndCheck(page, 'screen', right);
+  await turnedBy(40, -20);
+  await expect(note).toHaveText('Dragging the picture turns the camera by your orbit().');
+
+  // An orbit that keeps the camera where it was: the drag is theirs, so nothing turns.
+  const still = right.replace(/export function orbit\(camera, dx, dy\) \{/, '$&\n  return camera;');
+  expect(still).not.toBe(right);
+  await runAndCheck(page, 'screen', still);
+  await turnedBy(40, 0);
+  await expect(note).toHaveText('Dragging the picture turns the camera by your orbit().');
+
+  // One that throws: the page's orbit turns the camera, and the note says why and where.
+  const throws = right.replace(/export function orbit\(camera, dx, dy\) \{/, '$&\n  throw new Error("no turning");');
+  await runAndCheck(page, 'screen', throws);
+  await turnedBy(30, -15);
+  await expect(note).toContainText(/because your orbit\(\) threw at line \d+: no turning/);
+  expect(pageErrors).toEqual([]);
+});
+
 test('the grader grades a folder: solution, seeded bugs, a hang, a throw, a syntax error', async () => {
   test.setTimeout(240_000);
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'easel-grade-'));

@@ -143,3 +143,39 @@ describe('a student stage in its slot', () => {
     expect(slots.has(RASTER)).toBe(false);
   });
 });
+
+describe("a function the student's stage module exports", () => {
+  const SCREEN = STAGES.indexOf('screen');
+  const source = [
+    "export default function screen(f) {}",
+    "export function orbit(camera, dx, dy) {",
+    "  if (dx < 0) throw new Error('no turning left');",
+    "  return { ...camera, eye: camera.eye.map((e) => e + dx) };",
+    "}",
+    "export const notAFunction = 3;",
+  ].join('\n');
+  const camera = { eye: [0, 0, 5], target: [0, 0, 0], up: [0, 1, 0] };
+
+  it('is called with the arguments and answers its result', async () => {
+    const slots = new StageSlots();
+    expect(await slots.load(SCREEN, source, '', dataLoader)).toEqual({ ok: true });
+    expect(slots.call(SCREEN, 'orbit', [camera, 2, 0])).toEqual({ ok: true, value: { ...camera, eye: [2, 2, 7] } });
+  });
+
+  it('answers where it threw, and the stage stays in its slot', async () => {
+    const slots = new StageSlots();
+    await slots.load(SCREEN, source, '', dataLoader);
+    expect(slots.call(SCREEN, 'orbit', [camera, -1, 0])).toMatchObject({ ok: false, error: { message: 'no turning left', line: 3 } });
+    expect(slots.has(SCREEN)).toBe(true);
+  });
+
+  it('is null for a name that is no function, a stage on the reference, or one put back on it', async () => {
+    const slots = new StageSlots();
+    expect(slots.call(SCREEN, 'orbit', [camera, 1, 0])).toBeNull();
+    await slots.load(SCREEN, source, '', dataLoader);
+    expect(slots.call(SCREEN, 'notAFunction', [])).toBeNull();
+    expect(slots.call(SCREEN, 'missing', [])).toBeNull();
+    slots.clear(SCREEN);
+    expect(slots.call(SCREEN, 'orbit', [camera, 1, 0])).toBeNull();
+  });
+});

@@ -130,7 +130,7 @@ export class LabRunner {
       this.core.runStage(STAGES[i]);
       return;
     }
-    this.slots.set(i, own.fn, own.modules);
+    this.slots.set(i, own.fn, own.modules, own.exports);
     if (this.hide) {
       this.frame.refresh(this.look);
       this.hide(this.frame);

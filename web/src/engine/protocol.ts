@@ -82,6 +82,9 @@ export type WorkerCall =
   | { method: 'useReference'; args: [stage: StageName] }
   | { method: 'setContract'; args: [on: boolean] }
   | { method: 'compare'; args: [] }
+  // A function the student's stage module exports, called with structured-cloneable
+  // arguments under the watchdog (lab 5's orbit): see StudentCallReply.
+  | { method: 'studentCall'; args: [stage: StageName, name: string, input: unknown[]] }
   | { method: 'error'; args: [] };
 
 /** The model a restarted render thread loads again: by name, or the very bytes or mesh. */
@@ -136,6 +139,10 @@ export interface StageErrorMessage {
   kind: 'runtime' | 'contract';
   error: LocatedError;
 }
+
+/** What studentCall answers: the function's result, or where it threw; null when the
+ * stage runs no student code or its module exports no function of that name. */
+export type StudentCallReply = { ok: true; value: unknown } | { ok: false; error: LocatedError } | null;
 
 /** What setCode answers: compiled and in use from the next frame, or where it failed. */
 export type SetCodeReply = { ok: true } | { ok: false; error: LocatedError };

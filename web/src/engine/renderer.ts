@@ -25,6 +25,7 @@ import type {
   SetCodeReply,
   SetOptions,
   StageErrorMessage,
+  StudentCallReply,
   ToWorker,
   WorkerCall,
 } from './protocol';
@@ -150,6 +151,11 @@ export class Renderer {
 
   compare(): Promise<CompareReply> {
     return this.call({ method: 'compare', args: [] }, false);
+  }
+
+  /** Calls `name`, a function the student's module for `stage` exports (null: no such function running). */
+  studentCall(stage: StageName, name: string, input: unknown[]): Promise<StudentCallReply> {
+    return this.call({ method: 'studentCall', args: [stage, name, input] }, false);
   }
 
   error(): Promise<ErrorFigures | null> {

@@ -10,7 +10,7 @@ import { SHAPES, SHAPE_NAMES, decodeImage, fetchBytes, fetchModelIndex, type Mod
 import { SceneClock, buildScene, poseScene, type LabScene } from './lab-scene';
 import { StageWatch } from './stage-watch';
 import { messageOf, type RenderLoop, type WorkerScope } from './render-loop';
-import { STAGES, type InitInfo, type LoadResult, type MeshInput, type RestoreState, type SetCodeReply, type SetOptions, type StageName, type ToWorker } from './protocol';
+import { STAGES, type InitInfo, type LoadResult, type MeshInput, type RestoreState, type SetCodeReply, type SetOptions, type StageName, type StudentCallReply, type ToWorker } from './protocol';
 
 // Canvas 2D paints one colour per triangle, so per-pixel modes (Phong, texture,
 // bump) are lit per vertex for it, as Gouraud, and averaged over each triangle.
@@ -88,6 +88,10 @@ export class Requests {
         (figures) => this.reply(id, figures),
         (error) => this.replyError(id, error),
       );
+      return;
+    }
+    if (message.method === 'studentCall') {
+      this.studentCall(id, ...message.args);
       return;
     }
     if (message.method === 'setContract') {
@@ -222,6 +226,20 @@ export class Requests {
 
   // Compiling takes a moment (the modules load asynchronously); until the stage is
   // in its slot, frames are tagged with the version before, as during a load.
+  private studentCall(id: number, stage: StageName, name: string, input: unknown[]): void {
+    const i = stageIndex(stage);
+    if (i < 0) {
+      this.replyError(id, `studentCall: ${JSON.stringify(stage)} is not a stage; the stages are: ${STAGES.join(', ')}`);
+      return;
+    }
+    try {
+      this.reply(id, this.loop.slots.call(i, String(name), Array.isArray(input) ? input : []));
+    } catch (error) {
+      // The value would not clone (a function, say): as good as a throw.
+      this.reply(id, { ok: false, error: { message: `${name}() returned what cannot leave the render thread: ${messageOf(error)}` } } satisfies StudentCallReply);
+    }
+  }
+
   private setCode(id: number, version: number, stage: StageName, source: unknown, helpers: unknown): void {
     const i = stageIndex(stage);
     if (i < 0 || typeof source !== 'string' || typeof helpers !== 'string') {

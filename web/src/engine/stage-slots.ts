@@ -8,6 +8,7 @@
 // once: the caller abandons that frame and renders the next one without it.
 import { STAGES, type EaselCore, type StageName } from './core';
 import { StageFrame } from './stage-frame';
+import type { StudentCallReply } from './protocol';
 import { StageWatch } from './stage-watch';
 import { loadStage, locateError, type LocatedError, type ModuleLoader, type StageModules, type StudentStage } from './student-code';
 
@@ -34,6 +35,7 @@ export class StageSlots {
 
   private readonly functions: Array<StudentStage | null> = STAGES.map(() => null);
   private readonly modules: Array<StageModules | null> = STAGES.map(() => null);
+  private readonly exported: Array<Record<string, unknown> | null> = STAGES.map(() => null);
   private readonly latest = STAGES.map(() => 0); // the newest load asked for, per stage
   private frame: StageFrame | null = null; // one per module instance
   private frameCore: EaselCore | null = null;
@@ -50,14 +52,30 @@ export class StageSlots {
     const ticket = ++this.latest[stage];
     const loaded = await loadStage(source, helpers, loader);
     if (!loaded.ok) return loaded;
-    if (ticket === this.latest[stage]) this.set(stage, loaded.value, loaded.modules);
+    if (ticket === this.latest[stage]) this.set(stage, loaded.value, loaded.modules, loaded.exports);
     return { ok: true };
   }
 
-  set(stage: number, fn: StudentStage, modules: StageModules): void {
+  set(stage: number, fn: StudentStage, modules: StageModules, exports: Record<string, unknown> = {}): void {
     this.functions[stage] = fn;
     this.modules[stage] = modules;
+    this.exported[stage] = exports;
     this.mask |= 1 << stage;
+  }
+
+  /** Calls a function the student's module for `stage` exports, watched like a stage
+   * (a call that never returns gets the render thread restarted). */
+  call(stage: number, name: string, input: unknown[]): StudentCallReply {
+    const fn = this.exported[stage]?.[name];
+    if (!this.has(stage) || typeof fn !== 'function') return null;
+    this.watch.enter(stage);
+    try {
+      return { ok: true, value: fn(...input) };
+    } catch (error) {
+      return { ok: false, error: locateError(error, this.modules[stage]!) };
+    } finally {
+      this.watch.leave();
+    }
   }
 
   /** Back to the reference (a load still on its way is dropped). */
@@ -65,6 +83,7 @@ export class StageSlots {
     this.latest[stage]++;
     this.functions[stage] = null;
     this.modules[stage] = null;
+    this.exported[stage] = null;
     this.mask &= ~(1 << stage);
   }
 

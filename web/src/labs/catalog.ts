@@ -5,6 +5,7 @@
 import type { StageName } from '../engine/core';
 import type { SetOptions } from '../engine/protocol';
 import type { LabScene } from '../engine/lab-scene';
+import type { StudentDrag } from './page/student-orbit';
 import * as lab01 from './01-transformations/lab';
 import lab01Text from './01-transformations/instructions.md?raw';
 import lab01Starter from './01-transformations/starter.js?raw';
@@ -61,6 +62,8 @@ export interface BuiltLab {
   starters: Partial<Record<StageName, string>>;
   scene: LabScene;
   view: SetOptions;
+  /** A function of the student's that turns the camera when the picture is dragged. */
+  drag?: StudentDrag;
 }
 
 export interface PlannedLab {
@@ -95,6 +98,7 @@ export const BUILT: readonly BuiltLab[] = [
     number: 5, slug: 'perspective-and-cameras', title: 'Perspective and cameras', paper: 'A5',
     summary: 'The screen stage\u2019s projection, perspective divide and viewport, and the orbit a mouse drag turns the camera by.',
     stages: ['screen'], instructions: lab05Text, starters: { screen: lab05Starter }, scene: lab05.scene, view: lab05.view,
+    drag: lab05.drag,
   },
   {
     number: 6, slug: 'triangle-rasterization', title: 'Triangle rasterization', paper: 'A6',

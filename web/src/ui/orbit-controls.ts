@@ -8,6 +8,7 @@
 import type { Bounds, CameraOptions } from '../engine/renderer';
 
 const DEG = Math.PI / 180;
+const TURN_PER_PIXEL = 0.5 * DEG; // radians, for a pixel of drag
 const MAX_ELEVATION = 89 * DEG;
 const HOME_AZIMUTH = 0;
 const HOME_ELEVATION = 15 * DEG;
@@ -24,6 +25,9 @@ export class OrbitControls {
   far: number | undefined;
   /** Called whenever the camera moved, at most once per animation frame. */
   onChange: (camera: CameraOptions) => void = () => {};
+  /** Turns the camera for a drag of (dx, dy) pixels instead of `rotate` (lab 5: the
+   * student's own orbit); the arrow keys count as a drag of ten pixels. */
+  turnBy: ((dx: number, dy: number) => void) | null = null;
 
   private element: HTMLElement;
   private home = { target: [0, 0, 0], distance: 3 };
@@ -109,6 +113,17 @@ export class OrbitControls {
     return camera;
   }
 
+  /** A drag of (dx, dy) pixels, by `turnBy` when it is set. */
+  turn(dx: number, dy: number): void {
+    if (this.turnBy) this.turnBy(dx, dy);
+    else this.dragTurn(dx, dy);
+  }
+
+  /** This page's turn for a drag: half a degree a pixel; right turns the eye left round the target, down raises it. */
+  dragTurn(dx: number, dy: number): void {
+    this.rotate(dx * TURN_PER_PIXEL, dy * TURN_PER_PIXEL);
+  }
+
   rotate(dAzimuth: number, dElevation: number): void {
     this.azimuth -= dAzimuth;
     this.elevation = Math.max(-MAX_ELEVATION, Math.min(MAX_ELEVATION, this.elevation + dElevation));
@@ -164,7 +179,7 @@ export class OrbitControls {
     drag.x = e.clientX;
     drag.y = e.clientY;
     if (drag.pan) this.pan(dx, dy);
-    else this.rotate(dx * 0.5 * DEG, dy * 0.5 * DEG);
+    else this.turn(dx, dy);
   };
 
   private pointerUp = (e: PointerEvent): void => {
@@ -183,19 +198,19 @@ export class OrbitControls {
     const t = e.target as HTMLElement | null;
     if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.isContentEditable)) return;
     if (e.ctrlKey || e.metaKey || e.altKey) return;
-    const step = 5 * DEG;
+    const step = 10; // pixels of drag: 5 degrees
     switch (e.key) {
       case 'ArrowLeft':
-        this.rotate(-step, 0);
+        this.turn(-step, 0);
         break;
       case 'ArrowRight':
-        this.rotate(step, 0);
+        this.turn(step, 0);
         break;
       case 'ArrowUp':
-        this.rotate(0, step);
+        this.turn(0, step);
         break;
       case 'ArrowDown':
-        this.rotate(0, -step);
+        this.turn(0, -step);
         break;
       case '+':
       case '=':

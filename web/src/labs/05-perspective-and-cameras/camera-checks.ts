@@ -190,9 +190,11 @@ export function orbitCheck(c: { id: string; title: string; drags: () => Drag[]; 
   };
 }
 
-function cameraOf(value: unknown): { eye: number[]; target: number[]; up: number[] } {
+/** The camera a student's orbit() returned, as plain arrays; throws saying what it should be. */
+export function cameraOf(value: unknown): { eye: number[]; target: number[]; up: number[] } {
   const c = value as Record<string, unknown> | null;
-  const three = (v: unknown) => (Array.isArray(v) || ArrayBuffer.isView(v)) && (v as ArrayLike<number>).length === 3;
-  if (!c || !three(c.eye) || !three(c.target) || !three(c.up)) throw new Error('your orbit() should return a camera { eye, target, up }, each [x, y, z]');
+  const three = (v: unknown) =>
+    (Array.isArray(v) || ArrayBuffer.isView(v)) && (v as ArrayLike<number>).length === 3 && Array.from(v as ArrayLike<number>).every(Number.isFinite);
+  if (!c || !three(c.eye) || !three(c.target) || !three(c.up)) throw new Error('your orbit() should return a camera { eye, target, up }, each [x, y, z] of finite numbers');
   return { eye: Array.from(c.eye as ArrayLike<number>), target: Array.from(c.target as ArrayLike<number>), up: Array.from(c.up as ArrayLike<number>) };
 }

@@ -5,6 +5,7 @@
 import { between, seeded, type LabChecks } from '../../engine/lab-check';
 import type { LabScene, Vec3 } from '../../engine/lab-scene';
 import type { CameraOptions, SetOptions } from '../../engine/protocol';
+import type { StudentDrag } from '../page/student-orbit';
 import { pictureCheck } from '../scene-checks';
 import { matrixCheck, orbitCheck, screenCheck, type Drag, type Shot } from './camera-checks';
 
@@ -24,6 +25,9 @@ export const view: SetOptions = {
   cull: true,
   camera: { eye: [0, 1.6, 5], target: [0, 0, -5] },
 };
+
+/** Dragging the picture turns the camera by the student's own orbit() once their screen stage runs. */
+export const drag: StudentDrag = { stage: 'screen', name: 'orbit' };
 
 const T = 1.1; // the moment the checks pose the scene at
 

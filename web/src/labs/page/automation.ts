@@ -3,6 +3,7 @@
 // on a submission's text, and returns what a report needs: every check's result,
 // its pictures as PNG files (data URLs), and the score.
 import type { CheckResult, Picture } from '../../engine/lab-check';
+import type { CameraOptions } from '../../engine/protocol';
 import type { StageResult } from '../../panel/host';
 import { BUILT, labKey } from '../catalog';
 import type { LabChecker } from '../checker';
@@ -31,6 +32,8 @@ export interface GradeReport {
 export interface LabPageControls {
   setCode(stage: string, source: string): Promise<StageResult>;
   check(): Promise<CheckResult[]>;
+  /** The camera the picture is drawn from, as the drag last left it. */
+  camera(): CameraOptions;
 }
 
 export interface EaselLabs {

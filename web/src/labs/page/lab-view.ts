@@ -19,6 +19,7 @@ import { LAB_CHECKS } from '../checks';
 import { loadProgress, progressOf, saveProgress } from '../progress';
 import type { LabPageControls } from './automation';
 import { renderInstructions } from './markdown';
+import { turnByStudent, type DragNote, type StudentDrag } from './student-orbit';
 import { CheckList } from './results';
 
 const FIGURES = import.meta.glob('../*/figures/*.svg', { query: '?url', import: 'default', eager: true }) as Record<string, string>;
@@ -46,7 +47,13 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   const checks = new CheckList(LAB_CHECKS.get(lab.number)!.checks, loadProgress(window.localStorage, key), () => void runChecks());
   const text = h('article', { class: 'lab-text', id: 'lab-text' });
   text.innerHTML = renderInstructions(lab.instructions, (name) => FIGURES[`../${key}/figures/${name}`]);
-  const picture = h('div', { class: 'lab-picture' }, h('div', { class: 'frame' }, canvas, overlay.element));
+  const dragNote = lab.drag ? h('p', { class: 'lab-drag-note', id: 'drag-note', role: 'status' }) : null;
+  const picture = h('div', { class: 'lab-picture' }, h('div', { class: 'frame' }, canvas, overlay.element), dragNote);
+  if (lab.drag && dragNote) {
+    const show = (n: DragNote) => (dragNote.textContent = dragText(n, lab.drag!));
+    show({ by: 'page' });
+    turnByStudent(orbit, renderer, lab.drag, show);
+  }
   const codeSlot = h('div', { class: 'lab-code' });
   root.append(
     h('div', { class: 'lab-page' },
@@ -89,7 +96,14 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   return {
     setCode: (stage, source) => panel!.setCode(stage as (typeof lab.stages)[number], source),
     check: runChecks,
+    camera: () => orbit.camera(),
   };
+}
+
+function dragText(n: DragNote, drag: StudentDrag): string {
+  if (n.by === 'yours') return `Dragging the picture turns the camera by your ${drag.name}().`;
+  if ('problem' in n) return `Dragging turns the camera by the page's orbit, because ${n.problem}.`;
+  return `Dragging turns the camera by the page's orbit; yours takes over once your ${drag.stage} stage runs.`;
 }
 
 /** The host the panel runs code through, with the checks after every Run that compiled. */

@@ -1,0 +1,68 @@
+// A lab whose student writes the camera's drag (lab 5's orbit): once their stage
+// runs, dragging the picture, or the arrow keys, turns the camera by their
+// function. It runs in the render thread, watched like a stage: the page never
+// runs student code itself, so a function that never returns costs a restart of
+// that thread, not a frozen page. One call at a time; moves that come meanwhile add
+// up into the next. Where theirs is not running, throws, or returns no camera, the
+// page's own orbit turns the camera, and the note under the picture says why.
+import type { StageName } from '../../engine/core';
+import type { StudentCallReply } from '../../engine/protocol';
+import type { Renderer } from '../../engine/renderer';
+import type { OrbitControls } from '../../ui/orbit-controls';
+import { cameraOf } from '../05-perspective-and-cameras/camera-checks';
+
+export interface StudentDrag {
+  stage: StageName;
+  /** The function the stage's module exports: (camera, dx, dy) => camera. */
+  name: string;
+}
+
+/** Whose orbit turned the camera last: the student's, the page's, or the page's because theirs failed (why). */
+export type DragNote = { by: 'yours' } | { by: 'page' } | { by: 'page'; problem: string };
+
+export function turnByStudent(orbit: OrbitControls, renderer: Renderer, drag: StudentDrag, note: (n: DragNote) => void): void {
+  let dx = 0, dy = 0;
+  let busy = false;
+  const send = async (): Promise<void> => {
+    busy = true;
+    while (dx || dy) {
+      const move = [dx, dy] as const;
+      dx = dy = 0;
+      const now = orbit.camera();
+      const before = { eye: now.eye, target: now.target, up: now.up ?? [0, 1, 0] };
+      const reply = await renderer.studentCall(drag.stage, drag.name, [before, ...move]).catch(
+        (error: unknown): StudentCallReply => ({ ok: false, error: { message: error instanceof Error ? error.message : String(error) } }),
+      );
+      const turned = accept(reply, drag.name);
+      if ('camera' in turned) {
+        orbit.setCamera({ ...now, ...turned.camera });
+        note({ by: 'yours' });
+        await renderer.set({ camera: { ...orbit.camera(), ...turned.camera } }).catch((error: unknown) =>
+          note({ by: 'page', problem: `the camera your ${drag.name}() returned was refused: ${error instanceof Error ? error.message : String(error)}` }),
+        );
+      } else {
+        orbit.dragTurn(...move);
+        note(turned);
+      }
+    }
+    busy = false;
+  };
+  orbit.turnBy = (x, y) => {
+    dx += x;
+    dy += y;
+    if (!busy) void send();
+  };
+}
+
+function accept(reply: StudentCallReply, name: string): { camera: { eye: number[]; target: number[]; up: number[] } } | DragNote {
+  if (reply === null) return { by: 'page' };
+  if (!reply.ok) {
+    const { message, line } = reply.error;
+    return { by: 'page', problem: `your ${name}() threw${line ? ` at line ${line}` : ''}: ${message}` };
+  }
+  try {
+    return { camera: cameraOf(reply.value) };
+  } catch (error) {
+    return { by: 'page', problem: (error as Error).message };
+  }
+}
