@@ -104,10 +104,35 @@ test('a stage that never returns fails its checks, and the lab page goes on', as
   await expect.poll(() => canvasHash(page), { timeout: 5000 }).not.toBe(before);
 });
 
+test("lab 2: after a Run the picture shows the student's own shapes; one that throws brings the lab's sphere back, saying why", async ({ page, pageErrors, staticURL }) => {
+  await openLab(page, staticURL, LABS[1].key);
+  const note = page.locator('#picture-note');
+  await expect(note).toHaveText("The picture shows the lab's sphere; your shapes take its place once your object stage runs.");
+  const sphere = await canvasHash(page); // the lab's sphere turns, but slowly: a few frames keep most of it
+
+  const right = solution(2);
+  await runAndCheck(page, 'object', right);
+  await expect(note).toHaveText('The picture shows your shapes, turning: cube(), cylinder(24), cone(24), sphere(16).');
+  await expect.poll(() => canvasHash(page)).not.toBe(sphere);
+  await page.locator('.lab-picture').screenshot({ path: path.join(shots, '02-shapes.png') });
+
+  const throws = right.replace(/export function cone\(segments\) \{/, '$&\n  throw new Error("not yet");');
+  expect(throws).not.toBe(right);
+  await runAndCheck(page, 'object', throws);
+  await expect(note).toContainText(/^The picture shows the lab's sphere, because your cone\(24\) threw at line \d+: not yet\.$/);
+
+  // Back on the reference: the lab's scene, and the note as at the start.
+  await runAndCheck(page, 'object', right);
+  await expect(note).toContainText('your shapes');
+  await page.locator('#code-stop').click();
+  await expect(note).toHaveText("The picture shows the lab's sphere; your shapes take its place once your object stage runs.");
+  expect(pageErrors).toEqual([]);
+});
+
 test("lab 5: dragging the picture turns the camera by the student's orbit(), and by the page's where theirs fails", async ({ page, pageErrors, staticURL }) => {
   const LAB5 = LABS[4];
   await openLab(page, staticURL, LAB5.key);
-  const note = page.locator('#drag-note');
+  const note = page.locator('#picture-note');
   const azimuth = () => page.evaluate(() => {
     const { eye, target } = window.easelLabs.page!.camera();
     return (Math.atan2(eye[0] - target[0], eye[2] - target[2]) * 180) / Math.PI;

@@ -26,6 +26,12 @@ describe('a lab scene', () => {
     expect(core.module._easel_object_count()).toBe(2);
   });
 
+  it('shows a mesh it is given instead of its shape (a student\'s own shapes)', () => {
+    const mesh = { positions: new Float32Array([0, 0, 0, 2, 0, 0, 0, 3, 0]), indices: new Uint32Array([0, 1, 2]) };
+    // A tetrahedron each would be 12 vertices and 4 triangles.
+    expect(buildScene(core, { ...scene, mesh })).toEqual({ vertices: 6, triangles: 2 });
+  });
+
   it('shows a stage each object\'s transforms at the time it was posed', () => {
     buildScene(core, scene);
     poseScene(core, scene, 0.5);

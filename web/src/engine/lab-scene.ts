@@ -9,7 +9,7 @@
 //   rotate    = rotate + spin t                      (degrees about x, y, z)
 //   translate = translate + glide.offset sin(2π t / glide.period)
 //   world rotate = world.rotate + orbit t, world translate = world.translate
-import type { EaselCore } from './core';
+import type { EaselCore, MeshInput } from './core';
 
 export type Vec3 = [number, number, number];
 
@@ -31,6 +31,8 @@ export interface ObjectMotion {
 export interface LabScene {
   /** A shape the core generates (models.ts): every object shows it. */
   shape: string;
+  /** A mesh every object shows instead of the shape (lab 2: the student's own shapes). */
+  mesh?: MeshInput;
   objects: ObjectMotion[];
 }
 
@@ -70,9 +72,9 @@ export function poseAt(m: ObjectMotion, t: number): Pose {
   };
 }
 
-/** Loads the scene's shape and makes one object per motion (the load leaves one); the scene's counts. */
+/** Loads the scene's mesh or shape and makes one object per motion (the load leaves one); the scene's counts. */
 export function buildScene(core: EaselCore, scene: LabScene): { vertices: number; triangles: number } {
-  const shape = core.loadShape(scene.shape);
+  const shape = scene.mesh ? core.loadMesh(scene.mesh) : core.loadShape(scene.shape);
   for (let i = 1; i < scene.objects.length; i++) core.addObject();
   const n = scene.objects.length;
   return { vertices: shape.vertices * n, triangles: shape.triangles * n };

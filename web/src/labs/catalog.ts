@@ -6,6 +6,7 @@ import type { StageName } from '../engine/core';
 import type { SetOptions } from '../engine/protocol';
 import type { LabScene } from '../engine/lab-scene';
 import type { StudentDrag } from './page/student-orbit';
+import type { StudentShapes } from './page/student-shapes';
 import * as lab01 from './01-transformations/lab';
 import lab01Text from './01-transformations/instructions.md?raw';
 import lab01Starter from './01-transformations/starter.js?raw';
@@ -64,6 +65,8 @@ export interface BuiltLab {
   view: SetOptions;
   /** A function of the student's that turns the camera when the picture is dragged. */
   drag?: StudentDrag;
+  /** The student's shapes, shown in the picture after a Run. */
+  shapes?: StudentShapes;
 }
 
 export interface PlannedLab {
@@ -83,6 +86,7 @@ export const BUILT: readonly BuiltLab[] = [
     number: 2, slug: 'shapes', title: 'Shapes', paper: 'A2',
     summary: 'Cube, cylinder, cone and sphere in object space, with normals: closed, wound outward, counted.',
     stages: ['object'], instructions: lab02Text, starters: { object: lab02Starter }, scene: lab02.scene, view: lab02.view,
+    shapes: lab02.shapes,
   },
   {
     number: 3, slug: 'world-space', title: 'World space', paper: 'A3',

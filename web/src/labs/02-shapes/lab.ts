@@ -5,14 +5,27 @@
 import { seeded, type LabChecks } from '../../engine/lab-check';
 import type { LabScene } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
+import type { StudentShapes } from '../page/student-shapes';
 import { closed, counts, meshCheck, normals, outward, samePoints, silhouetteCheck, type Case, type ShapeName } from './shape-checks';
 
 // The module's sphere, flat-shaded so that its facets show, turning in the world
 // (the object stage here moves nothing): its rows and poles are what the
-// student's must match.
+// student's must match. After a Run the page shows the student's four instead.
 export const scene: LabScene = {
   shape: 'sphere',
   objects: [{ world: { rotate: [20, 0, 0] }, orbit: [0, 24, 0] }],
+};
+
+/** After a Run, the picture shows the student's own four shapes. */
+export const shapes: StudentShapes = {
+  stage: 'object',
+  calls: [
+    { name: 'cube', args: [] },
+    { name: 'cylinder', args: [24] },
+    { name: 'cone', args: [24] },
+    { name: 'sphere', args: [16] },
+  ],
+  camera: { eye: [0, 3.6, 7.4], target: [0, -0.2, 0] },
 };
 
 export const view: SetOptions = {

@@ -71,7 +71,8 @@ function tryMesh(runner: LabRunner, c: Case): Mesh | string {
   }
 }
 
-function asMesh(value: unknown, name: string): Mesh {
+/** A student's mesh as the pipeline keeps it; throws, saying what is wrong with it. */
+export function asMesh(value: unknown, name: string): Mesh {
   if (typeof value !== 'object' || value === null) throw new Error(`your ${name} returned ${value === null ? 'null' : typeof value}, not { positions, normals, indices }`);
   const v = value as Record<string, unknown>;
   const positions = floats(v.positions, `${name}.positions`);

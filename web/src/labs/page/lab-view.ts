@@ -9,6 +9,8 @@ import { Presenter } from '../../engine/present';
 import { Renderer } from '../../engine/renderer';
 import { studentHost } from '../../engine/student-host';
 import type { StageHost } from '../../panel/host';
+import type { LabScene } from '../../engine/lab-scene';
+import type { CameraOptions } from '../../engine/protocol';
 import type { PanelHandle } from '../../panel/panel';
 import { h } from '../../ui/dom';
 import { OrbitControls } from '../../ui/orbit-controls';
@@ -19,7 +21,8 @@ import { LAB_CHECKS } from '../checks';
 import { loadProgress, progressOf, saveProgress } from '../progress';
 import type { LabPageControls } from './automation';
 import { renderInstructions } from './markdown';
-import { turnByStudent, type DragNote, type StudentDrag } from './student-orbit';
+import { turnByStudent } from './student-orbit';
+import { ShapesInPicture } from './student-shapes';
 import { CheckList } from './results';
 
 const FIGURES = import.meta.glob('../*/figures/*.svg', { query: '?url', import: 'default', eager: true }) as Record<string, string>;
@@ -38,22 +41,35 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   presenter.onPresent((frame, ms, time) => overlay.add(frame, ms, time));
   const orbit = new OrbitControls(canvas);
   orbit.onChange = (camera) => void renderer.set({ camera });
-  const loaded = await renderer.loadScene(lab.scene);
-  orbit.fit(loaded.bounds); // the view R goes back to
-  orbit.flush();
-  if (lab.view.camera) orbit.setCamera(lab.view.camera);
+  /** A scene in the picture, the camera fitted to it (the view R goes back to), or put where the lab says. */
+  const showScene = async (scene: LabScene, camera?: CameraOptions): Promise<void> => {
+    const loaded = await renderer.loadScene(scene);
+    orbit.fit(loaded.bounds);
+    orbit.flush();
+    if (!camera) return;
+    orbit.setCamera(camera);
+    await renderer.set({ camera: orbit.camera() });
+  };
+  await showScene(lab.scene, lab.view.camera);
   await renderer.set({ ...SIZE, background: [20, 23, 29], ...lab.view });
 
   const checks = new CheckList(LAB_CHECKS.get(lab.number)!.checks, loadProgress(window.localStorage, key), () => void runChecks());
   const text = h('article', { class: 'lab-text', id: 'lab-text' });
   text.innerHTML = renderInstructions(lab.instructions, (name) => FIGURES[`../${key}/figures/${name}`]);
-  const dragNote = lab.drag ? h('p', { class: 'lab-drag-note', id: 'drag-note', role: 'status' }) : null;
-  const picture = h('div', { class: 'lab-picture' }, h('div', { class: 'frame' }, canvas, overlay.element), dragNote);
-  if (lab.drag && dragNote) {
-    const show = (n: DragNote) => (dragNote.textContent = dragText(n, lab.drag!));
-    show({ by: 'page' });
-    turnByStudent(orbit, renderer, lab.drag, show);
-  }
+  // What the picture shows of the student's own functions, and why not where it does not.
+  const note = lab.drag || lab.shapes ? h('p', { class: 'lab-note', id: 'picture-note', role: 'status' }) : null;
+  const say = (text: string): void => {
+    if (note) note.textContent = text;
+  };
+  const picture = h('div', { class: 'lab-picture' }, h('div', { class: 'frame' }, canvas, overlay.element), note);
+  if (lab.drag) turnByStudent(orbit, renderer, lab.drag, say);
+  const host = studentHost(renderer, presenter);
+  const shapes = lab.shapes
+    ? new ShapesInPicture(lab.shapes, { renderer, host, say, base: lab.scene.shape, show: showScene, back: () => showScene(lab.scene, lab.view.camera) })
+    : null;
+  const refreshPicture = () => shapes?.refresh();
+  refreshPicture();
+  host.on((event) => event.type !== 'profile' && refreshPicture());
   const codeSlot = h('div', { class: 'lab-code' });
   root.append(
     h('div', { class: 'lab-page' },
@@ -62,7 +78,6 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
       text, h('section', { class: 'lab-work' }, picture, checks.element), codeSlot),
   );
 
-  const host = studentHost(renderer, presenter);
   let panel: PanelHandle | null = null;
   let running: Promise<CheckResult[]> | null = null;
   let again = false;
@@ -92,7 +107,11 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   };
 
   const { mountPanel } = await panelModule;
-  panel = mountPanel(codeSlot, checkAfterRun(host, () => void runChecks().catch(() => {})), { lab: key, tab: lab.stages[0], starters: lab.starters });
+  const afterRun = () => {
+    refreshPicture();
+    void runChecks().catch(() => {});
+  };
+  panel = mountPanel(codeSlot, checkAfterRun(host, afterRun, refreshPicture), { lab: key, tab: lab.stages[0], starters: lab.starters });
   return {
     setCode: (stage, source) => panel!.setCode(stage as (typeof lab.stages)[number], source),
     check: runChecks,
@@ -100,21 +119,18 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   };
 }
 
-function dragText(n: DragNote, drag: StudentDrag): string {
-  if (n.by === 'yours') return `Dragging the picture turns the camera by your ${drag.name}().`;
-  if ('problem' in n) return `Dragging turns the camera by the page's orbit, because ${n.problem}.`;
-  return `Dragging turns the camera by the page's orbit; yours takes over once your ${drag.stage} stage runs.`;
-}
-
 /** The host the panel runs code through, with the checks after every Run that compiled. */
-function checkAfterRun(host: StageHost, check: () => void): StageHost {
+function checkAfterRun(host: StageHost, ran: () => void, toReference: () => void): StageHost {
   return {
     async setCode(stage, source, helpers) {
       const result = await host.setCode(stage, source, helpers);
-      if (result.ok) check();
+      if (result.ok) ran();
       return result;
     },
-    useReference: (stage) => host.useReference(stage),
+    useReference(stage) {
+      host.useReference(stage);
+      toReference();
+    },
     active: () => host.active(),
     setContractCheck: (on) => host.setContractCheck(on),
     compare: () => host.compare(),

@@ -18,9 +18,18 @@ export interface StudentDrag {
 }
 
 /** Whose orbit turned the camera last: the student's, the page's, or the page's because theirs failed (why). */
-export type DragNote = { by: 'yours' } | { by: 'page' } | { by: 'page'; problem: string };
+type DragNote = { by: 'yours' } | { by: 'page' } | { by: 'page'; problem: string };
 
-export function turnByStudent(orbit: OrbitControls, renderer: Renderer, drag: StudentDrag, note: (n: DragNote) => void): void {
+function noteText(n: DragNote, drag: StudentDrag): string {
+  if (n.by === 'yours') return `Dragging the picture turns the camera by your ${drag.name}().`;
+  if ('problem' in n) return `Dragging turns the camera by the page's orbit, because ${n.problem}.`;
+  return `Dragging turns the camera by the page's orbit; yours takes over once your ${drag.stage} stage runs.`;
+}
+
+/** From now on a drag of the picture goes through the student's function; `say` tells the page whose orbit turned it. */
+export function turnByStudent(orbit: OrbitControls, renderer: Renderer, drag: StudentDrag, say: (text: string) => void): void {
+  const note = (n: DragNote) => say(noteText(n, drag));
+  note({ by: 'page' });
   let dx = 0, dy = 0;
   let busy = false;
   const send = async (): Promise<void> => {
