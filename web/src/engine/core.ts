@@ -61,6 +61,7 @@ export class EaselCore {
   private rasterName = 'halfspace';
   private debugName: DebugView = 'none';
   private scratch = 0; // 64 bytes of heap for passing small arrays
+  private scratchView = new Float32Array(0); // over them, made again when the heap grows
   private readonly lastStats: Stats = { trianglesIn: 0, trianglesDrawn: 0, pixelsWritten: 0, allocationsLastFrame: 0, heapBytes: 0, streamBytes: 0, streams: [] };
   private streamBits = 0;
 
@@ -155,6 +156,16 @@ export class EaselCore {
   setWorldTransform(object: number, t: { rotate?: number[]; translate?: number[] }): void {
     const p = this.floats([...(t.rotate ?? [0, 0, 0]), ...(t.translate ?? [0, 0, 0])]);
     this.check(this.module._easel_set_world_transform(object, p, p + 12));
+  }
+
+  /** Both transforms of an object from 15 numbers (scale, rotate, translate, then world
+   * rotate and translate), allocating nothing: a lab scene is posed this way every frame. */
+  setPose(object: number, pose: ArrayLike<number>): void {
+    if (this.scratchView.buffer !== this.module.HEAPU8.buffer) this.scratchView = new Float32Array(this.module.HEAPU8.buffer, this.scratch, 16);
+    for (let i = 0; i < 15; i++) this.scratchView[i] = pose[i];
+    const p = this.scratch;
+    this.check(this.module._easel_set_object_transform(object, p, p + 12, p + 24));
+    this.check(this.module._easel_set_world_transform(object, p + 36, p + 48));
   }
 
   // ---- Textures -------------------------------------------------------------

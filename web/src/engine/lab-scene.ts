@@ -57,19 +57,27 @@ export function pose(parts: Partial<Pose>): Pose {
 
 /** Where an object is at time t seconds. */
 export function poseAt(m: ObjectMotion, t: number): Pose {
-  const wave = (period: number) => Math.sin((2 * Math.PI * t) / period);
-  const grow = m.pulse ? 1 + m.pulse.amount * wave(m.pulse.period) : 1;
-  const glide = m.glide ? wave(m.glide.period) : 0;
+  const v = new Float64Array(15);
+  writePose(v, m, t);
+  const at = (i: number): Vec3 => [v[i], v[i + 1], v[i + 2]];
+  return { scale: at(0), rotate: at(3), translate: at(6), worldRotate: at(9), worldTranslate: at(12) };
+}
+
+/** The pose at time t as 15 numbers (scale, rotate, translate, world rotate, world
+ * translate) written into `out`: no allocation, for posing the live scene every frame. */
+export function writePose(out: Float32Array | Float64Array, m: ObjectMotion, t: number): void {
+  const grow = m.pulse ? 1 + m.pulse.amount * Math.sin((2 * Math.PI * t) / m.pulse.period) : 1;
+  const glide = m.glide ? Math.sin((2 * Math.PI * t) / m.glide.period) : 0;
   const scale = m.scale ?? ONE, rotate = m.rotate ?? ZERO, translate = m.translate ?? ZERO;
   const spin = m.spin ?? ZERO, offset = m.glide?.offset ?? ZERO, orbit = m.orbit ?? ZERO;
-  const worldRotate = m.world?.rotate ?? ZERO;
-  return {
-    scale: map3((k) => scale[k] * grow),
-    rotate: map3((k) => rotate[k] + spin[k] * t),
-    translate: map3((k) => translate[k] + offset[k] * glide),
-    worldRotate: map3((k) => worldRotate[k] + orbit[k] * t),
-    worldTranslate: [...(m.world?.translate ?? ZERO)],
-  };
+  const worldRotate = m.world?.rotate ?? ZERO, worldTranslate = m.world?.translate ?? ZERO;
+  for (let k = 0; k < 3; k++) {
+    out[k] = scale[k] * grow;
+    out[3 + k] = rotate[k] + spin[k] * t;
+    out[6 + k] = translate[k] + offset[k] * glide;
+    out[9 + k] = worldRotate[k] + orbit[k] * t;
+    out[12 + k] = worldTranslate[k];
+  }
 }
 
 /** Loads the scene's mesh or shape and makes one object per motion (the load leaves one); the scene's counts. */
@@ -80,18 +88,19 @@ export function buildScene(core: EaselCore, scene: LabScene): { vertices: number
   return { vertices: shape.vertices * n, triangles: shape.triangles * n };
 }
 
-/** Sets every object's transforms to its pose at time t seconds (between frames). */
+const POSE = new Float32Array(15);
+
+/** Sets every object's transforms to its pose at time t seconds (between frames), allocating nothing. */
 export function poseScene(core: EaselCore, scene: LabScene, t: number): void {
-  scene.objects.forEach((m, i) => setPose(core, i, poseAt(m, t)));
+  for (let i = 0; i < scene.objects.length; i++) {
+    writePose(POSE, scene.objects[i], t);
+    core.setPose(i, POSE);
+  }
 }
 
 export function setPose(core: EaselCore, object: number, p: Pose): void {
   core.setObjectTransform(object, { scale: p.scale, rotate: p.rotate, translate: p.translate });
   core.setWorldTransform(object, { rotate: p.worldRotate, translate: p.worldTranslate });
-}
-
-function map3(f: (k: number) => number): Vec3 {
-  return [f(0), f(1), f(2)];
 }
 
 /** The live scene of a render thread: posed before each frame at the wall clock's time. */
