@@ -104,6 +104,20 @@ test('a stage that never returns fails its checks, and the lab page goes on', as
   await expect.poll(() => canvasHash(page), { timeout: 5000 }).not.toBe(before);
 });
 
+test("the tabs of the stages a lab does not ask for hold no answers to other labs, and Run there says what is missing", async ({ page, staticURL }) => {
+  await openLab(page, staticURL, LABS[5].key); // lab 6 asks for the raster stage only
+  await page.click('#code-tab-view');
+  const editor = page.locator('#code-editor .cm-content');
+  await expect(editor).toContainText('Lab 6 runs the reference view stage: there is nothing to write here.');
+  await expect(editor).not.toContainText('cullBackFaces');
+  await page.click('#code-run');
+  await expect(page.locator('#code-tab-view')).toHaveAttribute('data-mode', 'error');
+  await expect(page.locator('#code-message')).toContainText('The stage must be the default export');
+  // The lab's own tab still has its starter.
+  await page.click('#code-tab-raster');
+  await expect(editor).toContainText('export default function raster');
+});
+
 test("lab 2: after a Run the picture shows the student's own shapes; one that throws brings the lab's sphere back, saying why", async ({ page, pageErrors, staticURL }) => {
   await openLab(page, staticURL, LABS[1].key);
   const note = page.locator('#picture-note');
