@@ -105,7 +105,15 @@ test('a stage that never returns fails its checks, and the lab page goes on', as
 });
 
 test("the tabs of the stages a lab does not ask for hold no answers to other labs, and Run there says what is missing", async ({ page, staticURL }) => {
+  // The demo's starters are working stages: the labs page must not even load them.
+  const scripts: Promise<string>[] = [];
+  page.on('response', (r) => void (r.url().endsWith('.js') && scripts.push(r.text())));
   await openLab(page, staticURL, LABS[5].key); // lab 6 asks for the raster stage only
+  const code = await Promise.all(scripts);
+  expect(code.length).toBeGreaterThan(2);
+  for (const starter of ['The view stage (A4, A8)', 'The screen stage (A5, A9)', 'The raster stage (A6, A7)']) {
+    expect(code.some((text) => text.includes(starter)), starter).toBe(false);
+  }
   await page.click('#code-tab-view');
   const editor = page.locator('#code-editor .cm-content');
   await expect(editor).toContainText('Lab 6 runs the reference view stage: there is nothing to write here.');

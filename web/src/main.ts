@@ -8,8 +8,8 @@ import { Demo } from './ui/demo';
 
 async function start() {
   const root = document.getElementById('app')!;
-  // The code panel (CodeMirror, acorn) loads while the render thread starts.
-  const panelModule = import('./panel/panel');
+  // The code panel (CodeMirror, acorn) and its starters load while the render thread starts.
+  const panelModule = Promise.all([import('./panel/panel'), import('./panel/starters')]);
   // Shared memory needs a cross-origin isolated page (COOP/COEP headers); a static
   // host without them gets the plain build, and frames travel by transfer.
   const shared = self.crossOriginIsolated === true && typeof SharedArrayBuffer !== 'undefined';
@@ -22,7 +22,8 @@ async function start() {
   const demo = new Demo(root, canvas, renderer, presenter, info);
   // The student-code panel, beside the picture (below it on narrow screens).
   const app = root.querySelector<HTMLElement>('.app')!;
-  const code = (await panelModule).mountPanel(app, studentHost(renderer, presenter));
+  const [{ mountPanel }, { STARTERS }] = await panelModule;
+  const code = mountPanel(app, studentHost(renderer, presenter), { starters: STARTERS });
   app.prepend(code.element);
   app.classList.add('with-code');
   registerPanel(code);

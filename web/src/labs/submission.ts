@@ -2,7 +2,7 @@
 // panel/code-file.ts) or one stage's .js file, read into the code a lab checks.
 // helpers.js comes from the file when it has one, else it is the starter's.
 import { CODE_FORMAT, readCodeFile } from '../panel/code-file';
-import { STARTERS } from '../panel/starters';
+import { HELPERS } from '../panel/helpers-starter';
 import type { LabCode } from './check-protocol';
 
 export interface LabStages {
@@ -16,14 +16,14 @@ export function readSubmission(text: string, lab: LabStages): Submission {
   const json = looksLikeJSON(text);
   if (!json) {
     if (lab.stages.length !== 1) return { ok: false, error: `a single .js file can hold one stage; lab ${lab.key} checks ${lab.stages.join(' and ')}: export a code file` };
-    return { ok: true, code: { stages: { [lab.stages[0]]: text }, helpers: STARTERS.helpers }, notes: [] };
+    return { ok: true, code: { stages: { [lab.stages[0]]: text }, helpers: HELPERS }, notes: [] };
   }
   const read = readCodeFile(text, lab.key);
   if (!Object.keys(read.code).length) return { ok: false, error: read.problems.join('; ') || 'the file holds no code' };
   const missing = lab.stages.filter((s) => read.code[s as keyof typeof read.code] === undefined);
   if (missing.length) return { ok: false, error: `the file has no ${missing.join(' or ')} stage, which lab ${lab.key} checks` };
   const stages = Object.fromEntries(lab.stages.map((s) => [s, read.code[s as keyof typeof read.code]!]));
-  return { ok: true, code: { stages, helpers: read.code.helpers ?? STARTERS.helpers }, notes: [...read.problems, ...read.notes] };
+  return { ok: true, code: { stages, helpers: read.code.helpers ?? HELPERS }, notes: [...read.problems, ...read.notes] };
 }
 
 /** A code file starts with {; a stage never does. */

@@ -16,7 +16,6 @@ import { createState, goTo, markError, replaceAll } from './editor';
 import { downloadCode, readPicked } from './file-transfer';
 import { SWAPPABLE, type HostEvent, type ModuleCodeError, type StageHost, type StageResult, type SwappableStage } from './host';
 import { StageProfiler } from './profiler';
-import { STARTERS } from './starters';
 import { errorText, helpersStatusText, initialStatus, runawayText, stageStatusText, type ShownError, type TabStatus } from './status';
 import { AutoSaver, loadCode, type KeyValueStore } from './storage';
 import { checkSource } from './syntax';
@@ -30,8 +29,8 @@ export interface PanelOptions {
   confirm?: (message: string) => boolean;
   /** The tab shown first. */
   tab?: TabName;
-  /** Starter code in place of the demo's, per tab (a lab's). */
-  starters?: Partial<Record<TabName, string>>;
+  /** Each tab's starter code: the demo's (starters.ts) or a lab's. */
+  starters: Readonly<Record<TabName, string>>;
 }
 
 /** What the page (and window.easel.student) can do with a mounted panel. */
@@ -54,7 +53,7 @@ export interface PanelHandle {
   destroy(): void;
 }
 
-export function mountPanel(container: HTMLElement, host: StageHost, opts: PanelOptions = {}): PanelHandle {
+export function mountPanel(container: HTMLElement, host: StageHost, opts: PanelOptions): PanelHandle {
   return new CodePanel(container, host, opts);
 }
 
@@ -90,7 +89,7 @@ class CodePanel implements PanelHandle {
 
   constructor(container: HTMLElement, private readonly host: StageHost, opts: PanelOptions) {
     this.lab = opts.lab ?? 'demo';
-    this.starters = { ...STARTERS, ...opts.starters };
+    this.starters = opts.starters;
     const store = opts.storage ?? window.localStorage;
     this.ask = opts.confirm ?? ((m) => window.confirm(m));
     this.saver = new AutoSaver(store, this.lab, (tab, problem) => problem && this.say(problem, 'problem'));

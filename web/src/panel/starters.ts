@@ -7,6 +7,7 @@ import world from './starters/world.js?raw';
 import view from './starters/view.js?raw';
 import screen from './starters/screen.js?raw';
 import raster from './starters/raster.js?raw';
-import helpers from './starters/helpers.js?raw';
+import { HELPERS } from './helpers-starter';
 
-export const STARTERS: Readonly<Record<TabName, string>> = { object, world, view, screen, raster, helpers };
+/** The demo's starters: working stages, the answers to several labs (the labs page does not load them). */
+export const STARTERS: Readonly<Record<TabName, string>> = { object, world, view, screen, raster, helpers: HELPERS };

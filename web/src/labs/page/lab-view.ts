@@ -8,6 +8,7 @@ import type { CheckResult } from '../../engine/lab-check';
 import { Presenter } from '../../engine/present';
 import { Renderer } from '../../engine/renderer';
 import { studentHost } from '../../engine/student-host';
+import { HELPERS } from '../../panel/helpers-starter';
 import { SWAPPABLE, type StageHost, type SwappableStage } from '../../panel/host';
 import type { LabScene } from '../../engine/lab-scene';
 import type { CameraOptions } from '../../engine/protocol';
@@ -111,7 +112,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     refreshPicture();
     void runChecks().catch(() => {});
   };
-  const starters = { ...referenceTabs(lab), ...lab.starters };
+  const starters = { helpers: HELPERS, ...referenceTabs(lab), ...lab.starters };
   panel = mountPanel(codeSlot, checkAfterRun(host, afterRun, refreshPicture), { lab: key, tab: lab.stages[0], starters });
   return {
     setCode: (stage, source) => panel!.setCode(stage as (typeof lab.stages)[number], source),
@@ -121,16 +122,16 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
 }
 
 /** What the tabs of the stages a lab does not ask for start with: no code (the demo's
- * starters would hand over other labs' answers), only how to switch in one's own. */
-function referenceTabs(lab: BuiltLab): Partial<Record<SwappableStage, string>> {
-  const others = SWAPPABLE.filter((stage) => !lab.stages.includes(stage));
-  return Object.fromEntries(others.map((stage) => [stage, [
+ * starters would hand over other labs' answers), only how to switch in one's own.
+ * The lab's own starters take the place of theirs. */
+function referenceTabs(lab: BuiltLab): Record<SwappableStage, string> {
+  return Object.fromEntries(SWAPPABLE.map((stage) => [stage, [
     `// Lab ${lab.number} runs the reference ${stage} stage: there is nothing to write here.`,
     '//',
     `// To run your own ${stage} stage from an earlier lab instead, paste it here`,
     '// and press Run; Stop puts the reference back.',
     '',
-  ].join('\n')]));
+  ].join('\n')])) as Record<SwappableStage, string>;
 }
 
 /** The host the panel runs code through, with the checks after every Run that compiled. */
