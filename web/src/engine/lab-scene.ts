@@ -98,9 +98,9 @@ export function poseScene(core: EaselCore, scene: LabScene, t: number): void {
   }
 }
 
+/** Puts an object where a pose says, in the same 15 numbers as writePose. */
 export function setPose(core: EaselCore, object: number, p: Pose): void {
-  core.setObjectTransform(object, { scale: p.scale, rotate: p.rotate, translate: p.translate });
-  core.setWorldTransform(object, { rotate: p.worldRotate, translate: p.worldTranslate });
+  core.setPose(object, [...p.scale, ...p.rotate, ...p.translate, ...p.worldRotate, ...p.worldTranslate]);
 }
 
 /** The live scene of a render thread: posed before each frame at the wall clock's time. */

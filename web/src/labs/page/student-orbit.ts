@@ -6,10 +6,10 @@
 // up into the next. Where theirs is not running, throws, or returns no camera, the
 // page's own orbit turns the camera, and the note under the picture says why.
 import type { StageName } from '../../engine/core';
-import type { StudentCallReply } from '../../engine/protocol';
 import type { Renderer } from '../../engine/renderer';
 import type { OrbitControls } from '../../ui/orbit-controls';
 import { cameraOf } from '../05-perspective-and-cameras/camera-checks';
+import { callStudent } from './student-call';
 
 export interface StudentDrag {
   stage: StageName;
@@ -39,19 +39,16 @@ export function turnByStudent(orbit: OrbitControls, renderer: Renderer, drag: St
       dx = dy = 0;
       const now = orbit.camera();
       const before = { eye: now.eye, target: now.target, up: now.up ?? [0, 1, 0] };
-      const reply = await renderer.studentCall(drag.stage, drag.name, [before, ...move]).catch(
-        (error: unknown): StudentCallReply => ({ ok: false, error: { message: error instanceof Error ? error.message : String(error) } }),
-      );
-      const turned = accept(reply, drag.name);
-      if ('camera' in turned) {
-        orbit.setCamera({ ...now, ...turned.camera });
+      const turned = await callStudent(renderer, drag.stage, drag.name, [before, ...move], cameraOf);
+      if ('value' in turned) {
+        orbit.setCamera({ ...now, ...turned.value });
         note({ by: 'yours' });
-        await renderer.set({ camera: { ...orbit.camera(), ...turned.camera } }).catch((error: unknown) =>
+        await renderer.set({ camera: { ...orbit.camera(), ...turned.value } }).catch((error: unknown) =>
           note({ by: 'page', problem: `the camera your ${drag.name}() returned was refused: ${error instanceof Error ? error.message : String(error)}` }),
         );
       } else {
         orbit.dragTurn(...move);
-        note(turned);
+        note(turned.problem === null ? { by: 'page' } : { by: 'page', problem: turned.problem });
       }
     }
     busy = false;
@@ -61,17 +58,4 @@ export function turnByStudent(orbit: OrbitControls, renderer: Renderer, drag: St
     dy += y;
     if (!busy) void send();
   };
-}
-
-function accept(reply: StudentCallReply, name: string): { camera: { eye: number[]; target: number[]; up: number[] } } | DragNote {
-  if (reply === null) return { by: 'page' };
-  if (!reply.ok) {
-    const { message, line } = reply.error;
-    return { by: 'page', problem: `your ${name}() threw${line ? ` at line ${line}` : ''}: ${message}` };
-  }
-  try {
-    return { camera: cameraOf(reply.value) };
-  } catch (error) {
-    return { by: 'page', problem: (error as Error).message };
-  }
 }

@@ -10,6 +10,7 @@ import type { CameraOptions } from '../../engine/protocol';
 import type { Renderer } from '../../engine/renderer';
 import type { StageHost, SwappableStage } from '../../panel/host';
 import { asMesh, type Mesh } from '../02-shapes/shape-checks';
+import { callStudent } from './student-call';
 
 export interface StudentShapes {
   stage: StageName;
@@ -71,15 +72,9 @@ export class ShapesInPicture {
 async function studentShapesScene(renderer: Renderer, shapes: StudentShapes, base: string): Promise<LabScene | string> {
   const meshes: Mesh[] = [];
   for (const { name, args } of shapes.calls) {
-    const call = `${name}(${args.join(', ')})`;
-    const reply = await renderer.studentCall(shapes.stage, name, args);
-    if (reply === null) return `your code exports no function ${name}`;
-    if (!reply.ok) return `your ${call} threw${reply.error.line ? ` at line ${reply.error.line}` : ''}: ${reply.error.message}`;
-    try {
-      meshes.push(asMesh(reply.value, call));
-    } catch (error) {
-      return (error as Error).message;
-    }
+    const made = await callStudent(renderer, shapes.stage, name, args, (value) => asMesh(value, `${name}(${args.join(', ')})`));
+    if (!('value' in made)) return made.problem ?? `your code exports no function ${name}`;
+    meshes.push(made.value);
   }
   return { shape: base, mesh: onTurntable(meshes), objects: [{ orbit: TURN }] };
 }
