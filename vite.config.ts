@@ -8,7 +8,7 @@ import { defineConfig } from 'vite';
 const page = (name: string) => fileURLToPath(new URL(`web/${name}`, import.meta.url));
 
 // Cross-origin isolation gives the page SharedArrayBuffer, so the main thread can
-// read finished frames in the worker's memory in place (DESIGN.md, Threads).
+// read finished frames in the worker's memory in place (docs/design.md, Threads).
 const isolation = {
   'Cross-Origin-Opener-Policy': 'same-origin',
   'Cross-Origin-Embedder-Policy': 'require-corp',

@@ -4,8 +4,6 @@
 // Debian's Chromium. Build first (the build lock keeps builds in a tree apart):
 //
 //   flock /tmp/easel-make.lock npx vite build && node scripts/screenshot.mjs [--out docs/demo.png]
-//
-// Without the bunny (no ../shared/models), the teapot is shown instead.
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import net from 'node:net';
@@ -75,21 +73,19 @@ try {
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   await page.goto(url);
   await page.waitForFunction(() => window.easel?.ready !== undefined);
-  const shown = await page.evaluate(async () => {
+  await page.evaluate(async () => {
     const e = window.easel;
     await e.ready;
-    const model = e.models().includes('bunny') ? 'bunny' : 'teapot';
-    await e.load(model);
+    await e.load('bunny');
     e.set({ shading: 'gouraud' });
     await e.frame();
-    return model;
   });
   await page.waitForTimeout(SETTLE_MS);
   await page.evaluate(() => window.easel.frame());
   if (errors.length) throw new Error(`the page reported errors:\n${errors.join('\n')}`);
   fs.mkdirSync(path.dirname(out), { recursive: true });
   await page.screenshot({ path: out });
-  console.log(`screenshot: ${path.relative(root, out)} (${shown}, ${VIEWPORT.width}x${VIEWPORT.height})`);
+  console.log(`screenshot: ${path.relative(root, out)} (bunny, ${VIEWPORT.width}x${VIEWPORT.height})`);
 } catch (error) {
   console.error(`screenshot: ${error instanceof Error ? error.message : error}`);
   process.exitCode = 1;

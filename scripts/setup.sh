@@ -30,33 +30,16 @@ command -v em++ >/dev/null 2>&1 || missing+=(emscripten)
 command -v make >/dev/null 2>&1 || missing+=(make)
 command -v g++ >/dev/null 2>&1 || missing+=(g++)
 command -v flock >/dev/null 2>&1 || missing+=(util-linux)
-# Optional: a Stanford Bunny for machines without ../shared/models.
-optional=()
-if [ ! -f ../shared/models/stanford-bunny.obj ] && [ ! -f /usr/share/glmark2/models/bunny.obj ]; then
-  optional+=(glmark2-data)
-fi
-
-wanted=("${missing[@]}" "${optional[@]}")
-if [ ${#wanted[@]} -gt 0 ]; then
-  if [ "$(id -u)" -eq 0 ]; then
-    export DEBIAN_FRONTEND=noninteractive
-    say "installing ${wanted[*]} (apt-get)"
-    quiet apt-get update || fail "apt-get update failed"
-    if [ ${#missing[@]} -gt 0 ]; then
-      quiet apt-get install -y "${missing[@]}" ||
-        fail "apt-get install ${missing[*]} failed"
-    fi
-    if [ ${#optional[@]} -gt 0 ]; then
-      quiet apt-get install -y "${optional[@]}" ||
-        say "warning: glmark2-data could not be installed; the page will have no bunny"
-    fi
-  elif [ ${#missing[@]} -gt 0 ]; then
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
     fail "missing system packages: ${missing[*]}. Install them with:
-  sudo apt-get update && sudo apt-get install -y ${wanted[*]}
+  sudo apt-get update && sudo apt-get install -y ${missing[*]}
 then run this again."
-  else
-    say "warning: no bunny here (no ../shared/models); for one: sudo apt-get install -y glmark2-data"
   fi
+  export DEBIAN_FRONTEND=noninteractive
+  say "installing ${missing[*]} (apt-get)"
+  quiet apt-get update || fail "apt-get update failed"
+  quiet apt-get install -y "${missing[@]}" || fail "apt-get install ${missing[*]} failed"
 fi
 say "system packages ok"
 

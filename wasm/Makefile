@@ -48,7 +48,7 @@ $(OUT)/easel.mjs: $(OBJ_ST)
 	@mkdir -p $(OUT)
 	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) $(LDFLAGS_WEB) $^ -o $@
 
-# Shared memory lets the page read finished frames in place (see DESIGN.md, Threads).
+# Shared memory lets the page read finished frames in place (see docs/design.md, Threads).
 $(OUT)/easel-mt.mjs: $(OBJ_MT)
 	@mkdir -p $(OUT)
 	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -pthread -sPTHREAD_POOL_SIZE=0 $(LDFLAGS_WEB) $^ -o $@

@@ -11,6 +11,7 @@ import { LabRunner } from '../../web/src/engine/lab-runner';
 import type { ModuleLoader } from '../../web/src/engine/student-code';
 import { LAB_CHECKS } from '../../web/src/labs/checks';
 import { seededBugs, solution, testedLabs } from '../labs/submissions';
+import { modelBytes } from './model-files';
 import { loadModule, root } from './module';
 
 const dataLoader: ModuleLoader = {
@@ -25,16 +26,12 @@ beforeAll(async () => {
   core = new EaselCore(await loadModule());
 });
 
-// The model files as the site serves them (models/index.json, written by the models script).
-const MODELS = path.join(root, 'web/public/models');
-const modelIndex: { name: string; url: string }[] = JSON.parse(fs.readFileSync(path.join(MODELS, 'index.json'), 'utf8'));
 
 async function check(lab: number, source: string): Promise<CheckResult[]> {
   const checks = LAB_CHECKS.get(lab)!;
   const runner = new LabRunner(core);
   for (const name of checks.models ?? []) {
-    const entry = modelIndex.find((m) => m.name === name)!;
-    runner.models.set(name, fs.readFileSync(path.join(MODELS, '..', entry.url)));
+    runner.models.set(name, modelBytes(name));
   }
   for (const stage of checks.stages) {
     const error = await runner.load(stage, source, HELPERS, dataLoader);

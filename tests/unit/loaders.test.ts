@@ -2,12 +2,11 @@
 // real WebAssembly module: small files built here with exact expected values, the
 // real models, and every kind of malformed input, each of which must name the
 // place and the reason and leave the mesh loaded before it in place.
-import fs from 'node:fs';
-import path from 'node:path';
 import zlib from 'node:zlib';
 import { beforeAll, describe, expect, test } from 'vitest';
 
-import { currentMesh, type EaselModule, loadModelBytes, loadModule, type MeshView, root } from './module';
+import { FETCHED_MODELS, hasModel, modelBytes } from './model-files';
+import { currentMesh, type EaselModule, loadModelBytes, loadModule, type MeshView } from './module';
 
 let m: EaselModule;
 beforeAll(async () => {
@@ -281,20 +280,19 @@ describe('PLY', () => {
 // ---- Real models ------------------------------------------------------------
 
 const realModels: [string, string, number, number | null, boolean][] = [
-  // name, file, triangles, vertices (null: not checked), has uvs
-  ['Stanford bunny (OBJ)', path.resolve(root, '../shared/models/stanford-bunny.obj'), 69451, 35947, false],
-  ['Spot (OBJ with vt)', path.resolve(root, '../shared/models/spot.obj'), 5856, 3225, true],
-  ['glmark2 bunny (OBJ)', '/usr/share/glmark2/models/bunny.obj', 69666, 34835, false],
-  ['dragon 11k (ASCII PLY, gzip)', path.join(root, 'web/public/models/dragon-11k.ply.gz'), 11102, 5205, false],
-  ['dragon 871k (ASCII PLY, gzip)', path.join(root, 'web/public/models/dragon.ply.gz'), 871414, 437645, false],
+  // title, model, triangles, vertices (null: not checked), has uvs
+  ['Stanford bunny (OBJ, gzip)', 'bunny', 69451, 35947, false],
+  ['Spot (OBJ with vt)', 'spot', 5856, 3225, true],
+  ['dragon 11k (ASCII PLY, gzip)', 'dragon-11k', 11102, 5205, false],
+  ['dragon 871k (ASCII PLY, gzip)', 'dragon', 871414, 437645, false],
 ];
 
 describe('real models', () => {
-  for (const [name, file, triangles, vertices, uvs] of realModels) {
-    const present = fs.existsSync(file);
-    if (!present) console.log(`skipped ${name}: ${file} is not here (run node models/fetch.mjs)`);
-    test.skipIf(!present)(`${name}: ${triangles} triangles`, () => {
-      const bytes = new Uint8Array(fs.readFileSync(file));
+  for (const [name, model, triangles, vertices, uvs] of realModels) {
+    // Only a model fetched from the npm registry may be absent (an offline machine).
+    const skip = !hasModel(model) && FETCHED_MODELS.includes(model);
+    test.skipIf(skip)(`${name}: ${triangles} triangles`, () => {
+      const bytes = modelBytes(model);
       const t0 = performance.now();
       const mesh = load(bytes);
       const ms = performance.now() - t0;

@@ -1,14 +1,18 @@
-// The model manifest against DESIGN.md, against the files that models/fetch.mjs put in
-// web/public/models/, and against what the real loaders (the WebAssembly module) read.
+// The model manifest against docs/design.md, against the files that models/fetch.mjs
+// put in web/public/models/, and against what the real loaders (the WebAssembly
+// module) read. Every file model of the manifest is a test of its own: a model
+// missing from the index fails by name (the dragons, fetched from the npm registry,
+// are the one allowed skip), so no suite shrinks when a model is absent.
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
 import { beforeAll, describe, expect, test } from 'vitest';
 
+import { FETCHED_MODELS, hasModel, modelEntry, modelIndex, modelPath, modelsDir } from './model-files';
 import { type EaselModule, loadModelBytes, loadModule, loadShape, root } from './module';
 
 interface Source {
-  path?: string;
+  repo?: string;
   npm?: string;
   entry?: string;
   sha256: string;
@@ -24,16 +28,8 @@ interface ManifestModel {
   sources?: Source[];
   texture?: { file: string; sources: Source[] };
 }
-interface IndexEntry {
-  name: string;
-  url: string;
-  triangles: number;
-  vertices?: number;
-  texture?: string;
-  source: string;
-}
 
-// The model names of DESIGN.md ("The automation surface").
+// The model names of docs/design.md ("The automation surface").
 const designNames = [
   'tetrahedron', 'cube', 'cylinder', 'cone', 'sphere', 'torus', 'teapot',
   'bunny', 'spot', 'dragon', 'dragon-202k', 'dragon-48k', 'dragon-11k',
@@ -42,22 +38,24 @@ const designNames = [
 const manifest = JSON.parse(fs.readFileSync(path.join(root, 'models/manifest.json'), 'utf8'));
 const models: ManifestModel[] = manifest.models;
 const byName = new Map(models.map((m) => [m.name, m]));
-const publicDir = path.join(root, 'web/public');
-const indexPath = path.join(publicDir, 'models/index.json');
-const index: IndexEntry[] = fs.existsSync(indexPath) ? JSON.parse(fs.readFileSync(indexPath, 'utf8')) : [];
-const resolveSource = (p: string) => (path.isAbsolute(p) ? p : path.resolve(root, p));
+const fileModels = models.filter((m) => m.sources);
 const sha256 = (file: string) => crypto.createHash('sha256').update(fs.readFileSync(file)).digest('hex');
+/** A test per file model; only one fetched from the npm registry may be skipped when absent. */
+const perFileModel = (title: string, fn: (m: ManifestModel) => void, timeout?: number) => {
+  for (const m of fileModels) {
+    const skip = !hasModel(m.name) && FETCHED_MODELS.includes(m.name);
+    test.skipIf(skip)(`${m.name}: ${title}`, () => fn(m), timeout);
+  }
+};
 
 describe('manifest', () => {
-  test('names every model of DESIGN.md, once', () => {
+  test('names every model of docs/design.md, once', () => {
     expect(models.map((m) => m.name).sort()).toEqual([...designNames].sort());
     expect(byName.size).toBe(models.length);
   });
 
-  test('agrees with the model names in DESIGN.md, where it is present', () => {
-    const design = path.resolve(root, '../shared/DESIGN.md');
-    if (!fs.existsSync(design)) return;
-    const text = fs.readFileSync(design, 'utf8');
+  test('agrees with the model names in docs/design.md', () => {
+    const text = fs.readFileSync(path.join(root, 'docs/design.md'), 'utf8');
     const line = /Model names:([\s\S]*?)Stream names:/.exec(text)?.[1] ?? '';
     const named = [...line.matchAll(/`([a-z0-9-]+)`/g)].map((m) => m[1]);
     expect(named.length).toBeGreaterThan(0);
@@ -74,10 +72,18 @@ describe('manifest', () => {
       expect(m.sources!.length, m.name).toBeGreaterThan(0);
       for (const s of [...m.sources!, ...(m.texture?.sources ?? [])]) {
         expect(s.sha256, m.name).toMatch(/^[0-9a-f]{64}$/);
-        expect(Boolean(s.path) !== Boolean(s.npm), `${m.name}: path or npm`).toBe(true);
+        expect(Boolean(s.repo) !== Boolean(s.npm), `${m.name}: repo or npm`).toBe(true);
+        if (s.repo) expect(sha256(path.join(root, s.repo)), `${s.repo} as committed`).toBe(s.sha256);
         if (s.npm) expect(manifest.packages?.[s.npm]?.integrity, s.npm).toMatch(/^sha512-/);
       }
       for (const s of m.sources!) expect(Number.isInteger(s.triangles), m.name).toBe(true);
+    }
+  });
+
+  test('keeps every model the offline machine cannot fetch in the repository', () => {
+    for (const m of fileModels) {
+      if (FETCHED_MODELS.includes(m.name)) expect(m.sources!.every((s) => s.npm), m.name).toBe(true);
+      else expect(m.sources!.every((s) => s.repo), m.name).toBe(true);
     }
   });
 
@@ -93,8 +99,9 @@ describe('manifest', () => {
 });
 
 describe('web/public/models', () => {
-  test('index.json exists and lists only file models of the manifest', () => {
-    expect(fs.existsSync(indexPath), 'run node models/fetch.mjs').toBe(true);
+  test('index.json lists only file models of the manifest', () => {
+    const index = modelIndex();
+    expect(index.length, 'web/public/models/index.json is missing or empty: run npm run models').toBeGreaterThan(0);
     for (const e of index) {
       const m = byName.get(e.name);
       expect(m?.file, e.name).toBeDefined();
@@ -102,25 +109,20 @@ describe('web/public/models', () => {
     }
   });
 
-  test('lists every model whose local source is here', () => {
-    for (const m of models) {
-      const local = m.sources?.find((s) => s.path && fs.existsSync(resolveSource(s.path)));
-      if (local) expect(index.map((e) => e.name), m.name).toContain(m.name);
-    }
+  test('holds nothing but the listed files and the index', () => {
+    const listed = modelIndex().flatMap((e) => [e.url, e.texture]).filter(Boolean).map((u) => path.basename(u!));
+    expect(fs.readdirSync(modelsDir).sort()).toEqual(['index.json', ...listed].sort());
   });
 
-  test.each(index.map((e) => [e.name, e] as const))('%s: files exist and match the manifest', (_, e) => {
-    const m = byName.get(e.name)!;
-    const file = path.join(publicDir, e.url);
-    expect(fs.existsSync(file), file).toBe(true);
-    const sum = sha256(file);
+  perFileModel('its files are served and match the manifest', (m) => {
+    const e = modelEntry(m.name);
+    const sum = sha256(modelPath(m.name));
     const src = m.sources!.find((s) => s.sha256 === sum);
     expect(src, `${e.url}: sha256 ${sum} is none of the manifest's`).toBeDefined();
     expect(e.triangles).toBe(src!.triangles);
     if (m.texture) {
       expect(e.texture).toBe(`models/${m.texture.file}`);
-      const tsum = sha256(path.join(publicDir, e.texture!));
-      expect(m.texture.sources.map((s) => s.sha256)).toContain(tsum);
+      expect(m.texture.sources.map((s) => s.sha256)).toContain(sha256(modelPath(m.name, 'texture')));
     }
   });
 });
@@ -138,11 +140,11 @@ describe('triangle counts agree with the loaders', () => {
     if (g.triangles != null) expect(mesh.triangles).toBe(g.triangles);
   });
 
-  test.each(index.map((e) => [e.name, e] as const))(
-    '%s (file)',
-    (_, e) => {
-      const bytes = new Uint8Array(fs.readFileSync(path.join(publicDir, e.url)));
-      const mesh = loadModelBytes(m, bytes);
+  perFileModel(
+    'the loaders read its triangle count',
+    (g) => {
+      const e = modelEntry(g.name);
+      const mesh = loadModelBytes(m, new Uint8Array(fs.readFileSync(modelPath(g.name))));
       if ('error' in mesh) throw new Error(`${e.url}: ${mesh.error}`);
       expect(mesh.triangles).toBe(e.triangles);
       expect(mesh.indices.length).toBe(e.triangles * 3);

@@ -4,11 +4,10 @@
 // draws: the raster starter bit for bit in flat shading, the others within
 // float-versus-double rounding (a vertex snapped one 1/256 pixel the other way).
 import { beforeAll, describe, expect, it } from 'vitest';
-import fs from 'node:fs';
-import path from 'node:path';
 import { EaselCore, STAGES, type StageName } from '../../web/src/engine/core';
 import { StageFrame } from '../../web/src/engine/stage-frame';
-import { loadModule, root } from './module';
+import { loadModule } from './module';
+import { modelBytes } from './model-files';
 
 type Stage = (f: StageFrame) => void;
 type Options = { shading: 'flat' | 'gouraud'; zbuffer: boolean; cull: boolean };
@@ -79,7 +78,6 @@ function compare(student: Uint8ClampedArray, reference: Uint8ClampedArray): Diff
   return d;
 }
 
-const bunny = path.join(root, 'web/public/models/bunny.obj');
 
 interface Scene {
   name: string;
@@ -93,7 +91,7 @@ interface Scene {
 const scenes: Scene[] = [
   { name: 'teapot', load: () => core.loadShape('teapot', 6), eye: [0.4, 0.5, 2.6] },
   { name: 'torus', load: () => core.loadShape('torus'), eye: [0.4, 0.5, 2.6] },
-  { name: 'bunny', load: () => core.loadModel(new Uint8Array(fs.readFileSync(bunny))), eye: [0.4, 0.5, 2.6] },
+  { name: 'bunny', load: () => core.loadModel(modelBytes('bunny')), eye: [0.4, 0.5, 2.6] },
   {
     // Two teapots, one scaled unevenly and turned in object space, the other turned
     // about the scene's origin: the object and world transforms, normals included.

@@ -2,11 +2,10 @@
 // which pixel centres a triangle covers, the top-left rule on edges through
 // centres, shared edges, clipping at the near plane, and perspective-correct
 // interpolation at one pixel. Then that it stays usable on the bunny.
-import fs from 'node:fs';
-import path from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EaselCore } from '../../web/src/engine/core';
-import { loadModule, root } from './module';
+import { loadModule } from './module';
+import { modelBytes } from './model-files';
 import { triangleColor } from './raster-scene';
 
 let core: EaselCore;
@@ -217,10 +216,9 @@ describe('error of a picture', () => {
   });
 });
 
-const bunny = path.resolve(root, '../shared/models/stanford-bunny.obj');
-describe.skipIf(!fs.existsSync(bunny))('reference on the bunny', () => {
+describe('reference on the bunny', () => {
   it('draws 800 x 600 in seconds, and the half-space frame agrees with it', () => {
-    core.loadModel(new Uint8Array(fs.readFileSync(bunny)));
+    core.loadModel(modelBytes('bunny'));
     core.set({ width: 800, height: 600, shading: 'phong', raster: 'halfspace', cull: true, zbuffer: true, debug: 'none',
                camera: { eye: [0.05, 0.1, 0.25], target: [0, 0, 0] } });
     const t0 = performance.now();

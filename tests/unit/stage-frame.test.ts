@@ -2,12 +2,11 @@
 // render worker hands them: a student's half-space raster stage against the
 // reference, and the contract check after a stage that breaks the frame.
 import { beforeAll, describe, expect, it } from 'vitest';
-import fs from 'node:fs';
-import path from 'node:path';
 import { EaselCore, STAGES, type StageName } from '../../web/src/engine/core';
 import { StageFrame } from '../../web/src/engine/stage-frame';
 import raster from '../stages/raster-halfspace.js';
-import { loadModule, root } from './module';
+import { loadModule } from './module';
+import { modelBytes } from './model-files';
 
 let core: EaselCore;
 let frame: StageFrame;
@@ -54,13 +53,12 @@ function coverageDiffers(a: Uint8ClampedArray, b: Uint8ClampedArray): number {
   return n;
 }
 
-const bunny = path.join(root, 'web/public/models/bunny.obj');
 
 describe('a JavaScript raster stage', () => {
   const scenes: [string, () => void][] = [
     ['teapot', () => core.loadShape('teapot', 6)],
     ['torus', () => core.loadShape('torus')],
-    ['bunny', () => core.loadModel(new Uint8Array(fs.readFileSync(bunny)))],
+    ['bunny', () => core.loadModel(modelBytes('bunny'))],
   ];
   for (const [name, load] of scenes) {
     // Coverage and depth order are exact in both, so flat colours agree to the bit.

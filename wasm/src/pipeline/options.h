@@ -35,7 +35,7 @@ struct Options {
   uint32_t background = 0xff2a2420;  // RGBA8 as stored: a dark blue-grey
 };
 
-// The streams named in DESIGN.md, as bits; the pipeline allocates only those the
+// The streams named in docs/design.md, as bits; the pipeline allocates only those the
 // active stages declare.
 enum StreamBit : uint32_t {
   kPosition = 1u << 0,

@@ -1,5 +1,5 @@
 // The reference variant of each stage. Each is one call over the whole frame
-// (house rule 3), in the order of DESIGN.md's table.
+// (house rule 3), in the order of docs/design.md's table.
 #pragma once
 #include "pipeline/frame.h"
 

@@ -1,5 +1,5 @@
 // The reference renderer: the pipeline's picture computed slowly and exactly, the
-// yardstick every raster variant is measured against (DESIGN.md, "Correctness and
+// yardstick every raster variant is measured against (docs/design.md, "Correctness and
 // error").
 //
 //   - Transforms, lighting, clipping and interpolation in double, with GLM, from the

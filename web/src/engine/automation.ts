@@ -1,5 +1,5 @@
 // window.easel: the one interface that tests, benchmarks, graders and outside tools
-// drive (DESIGN.md, The automation surface). It is a boundary, so it checks what it
+// drive (docs/design.md, The automation surface). It is a boundary, so it checks what it
 // is given and says clearly what was wrong; the pipeline behind it trusts it.
 import type { Demo } from '../ui/demo';
 import { SHAPE_NAMES } from './models';

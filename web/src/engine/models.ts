@@ -3,7 +3,7 @@
 // models are fetched as bytes and handed to the C++ loaders as they are; gzip is
 // decoded there too.
 
-/** Generated in C++ (DESIGN.md, Models), with the tessellation each is shown at
+/** Generated in C++ (docs/design.md, Models), with the tessellation each is shown at
  * (0: the shape's own default). */
 export const SHAPES: Record<string, number> = {
   tetrahedron: 0,

@@ -1,4 +1,4 @@
-// The drawing thread (DESIGN.md, Threads): the page's main thread puts finished
+// The drawing thread (docs/design.md, Threads): the page's main thread puts finished
 // frames on the canvas, each exactly once, on animation frames.
 //
 // Frames queue in the order they were rendered (at most two: the worker has two

@@ -1,4 +1,4 @@
-// The messages between the page's main thread and the render thread (DESIGN.md,
+// The messages between the page's main thread and the render thread (docs/design.md,
 // Threads), defined once: the main thread's Renderer (renderer.ts) sends them, the
 // worker (requests.ts, render-loop.ts) answers. Every request carries an id and is
 // answered by one `reply`; frames arrive unasked as `frame` messages and go back,
@@ -159,7 +159,7 @@ export interface CompareReply {
   studentMask: number;
 }
 
-/** The error of a frame against the exact reference (DESIGN.md, Correctness and error):
+/** The error of a frame against the exact reference (docs/design.md, Correctness and error):
  * the share of pixels whose coverage differs, the largest and mean colour difference
  * per channel (0..255), PSNR in dB, and pixels where a farther triangle won (-1 when
  * the variant cannot show which triangle won). */

@@ -1,4 +1,4 @@
-// The render thread's loop (DESIGN.md, Threads): it decides when to render, runs
+// The render thread's loop (docs/design.md, Threads): it decides when to render, runs
 // the stages of each frame in order, and hands finished frames to the main thread,
 // which draws each one once and gives its buffer back.
 //

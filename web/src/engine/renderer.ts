@@ -1,4 +1,4 @@
-// The main thread's handle on the render thread (DESIGN.md, Threads): it starts the
+// The main thread's handle on the render thread (docs/design.md, Threads): it starts the
 // worker that owns the WebAssembly pipeline, turns requests into promises, and hands
 // each finished frame to whoever presents it.
 //

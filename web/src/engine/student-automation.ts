@@ -1,10 +1,10 @@
 // window.easel.student: the code panel, driven without the keyboard, for tests and
-// graders (DESIGN.md, The automation surface). When the panel is mounted it says
+// graders (docs/design.md, The automation surface). When the panel is mounted it says
 // so (registerPanel), and these go through it, so that what it shows and saves is
 // what runs; without it the code is kept here, on the main thread, for the page's
 // life. Either way the code runs only in the render thread (student-host.ts).
 //
-// Beyond DESIGN.md's setCode, useReference and getCode: active(), compare(), on()
+// Beyond docs/design.md's setCode, useReference and getCode: active(), compare(), on()
 // and setContractCheck(on), the contract check's switch.
 import { SWAPPABLE, type ComparePictures, type HostEvent, type StageResult, type SwappableStage } from '../panel/host';
 import type { StudentHost } from './student-host';

@@ -1,4 +1,4 @@
-// The render thread (DESIGN.md, Threads). It owns the WebAssembly pipeline and is
+// The render thread (docs/design.md, Threads). It owns the WebAssembly pipeline and is
 // two ideas, one file each:
 // - the render loop (render-loop.ts): when to render, the stages of a frame, and
 //   handing finished frames to the main thread, double-buffered;
