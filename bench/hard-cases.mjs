@@ -55,10 +55,20 @@ const byCase = (rows) => rows.map((r, i) => [parseInt(r.case, 10), i, r]).sort((
 
 /** The figures, as measured in the page: the error against the reference, plus `covered`
  * (pixels not the background), `maxCount` and `doubles` (overdraw, where the renderer
- * counts) and `sameTwice` (a second frame identical to the first). */
+ * counts) and `sameTwice` (a second frame identical to the first).
+ *
+ * A part of an invariant is true, false, or undefined where the renderer does not
+ * measure it (no overdraw counts; a depth order of -1: it cannot show which triangle
+ * won a pixel). A case holds only when every part of it was measured and is true. */
 const exact = (m) => m.coverage === 0;
-const once = (m) => m.maxCount === undefined || m.maxCount <= 1;
-const ordered = (m) => m.depthOrder <= 0; // -1: the renderer cannot show which triangle won
+const once = (m) => (m.maxCount === undefined ? undefined : m.maxCount <= 1);
+const ordered = (m) => (m.depthOrder < 0 ? undefined : m.depthOrder === 0);
+
+/** true, false, or null: not measured (some part undefined, none false). */
+export function verdict(...parts) {
+  if (parts.includes(false)) return false;
+  return parts.includes(undefined) ? null : true;
+}
 
 const SAME_PICTURE = "the picture equals the reference's: its coverage and its depth order";
 const COVERS = 'covers what the reference covers, no integer overflow';
@@ -66,25 +76,25 @@ const COVERS = 'covers what the reference covers, no integer overflow';
 /** The cases run in the page, each with the invariant its Vitest twin states, judged on
  * what the page measures. */
 export const PAGE_CASES = [
-  { name: '1 fan 1000', scene: FAN.scene, invariant: "every pixel of the disc drawn exactly once: the reference's coverage", holds: (m) => exact(m) && once(m) },
+  { name: '1 fan 1000', scene: FAN.scene, invariant: "every pixel of the disc drawn exactly once: the reference's coverage", holds: (m) => verdict(exact(m), once(m)) },
   ...Object.entries(GRIDS).map(([name, scene]) => ({
-    name: `2 ${name}`, scene, invariant: "every pixel inside the grid drawn exactly once: the reference's coverage", holds: (m) => exact(m) && once(m),
+    name: `2 ${name}`, scene, invariant: "every pixel inside the grid drawn exactly once: the reference's coverage", holds: (m) => verdict(exact(m), once(m)),
   })),
   ...Object.entries(NEAR_PLANE).map(([name, points]) => ({
-    name: `3 ${name}`, scene: viewScene({ points, indices: [0, 1, 2] }), invariant: SAME_PICTURE, holds: (m) => exact(m) && ordered(m),
+    name: `3 ${name}`, scene: viewScene({ points, indices: [0, 1, 2] }), invariant: SAME_PICTURE, holds: (m) => verdict(exact(m), ordered(m)),
   })),
-  { name: '3 together', scene: nearPlaneTogether(), invariant: SAME_PICTURE, holds: (m) => exact(m) && ordered(m) },
+  { name: '3 together', scene: nearPlaneTogether(), invariant: SAME_PICTURE, holds: (m) => verdict(exact(m), ordered(m)) },
   ...Object.entries(FAR_OFF_SCREEN).map(([name, scene]) => (scene.indices.length > 3
     // Many triangles over the whole target: coverage alone cannot tell, the winners
     // can. Canvas 2D cannot show which triangle won a pixel, so it is not judged.
     ? { name: `4 ${name}`, scene, rasters: ['webgl2'], invariant: `${COVERS}; each pixel shows the triangle the reference shows`,
-        holds: (m) => exact(m) && m.depthOrder === 0 }
+        holds: (m) => verdict(exact(m), ordered(m)) }
     : { name: `4 ${name}`, scene, invariant: COVERS, holds: exact })),
   ...Object.entries(DEGENERATE).map(([where, scene]) => ({
     name: `5 ${where}, flat`, scene, invariant: 'no pixels, no NaN in any buffer', holds: (m) => m.covered === 0 && m.maxDiff === 0,
   })),
   ...SLIVER_PAIRS.map(({ scene }, k) => ({
-    name: `6 sliver pair #${k} through centres`, scene, invariant: "the reference's coverage: each centre on the shared edge drawn once", holds: (m) => exact(m) && once(m),
+    name: `6 sliver pair #${k} through centres`, scene, invariant: "the reference's coverage: each centre on the shared edge drawn once", holds: (m) => verdict(exact(m), once(m)),
   })),
   { name: '6 random subpixel and slivers', scene: randomSubpixel(99), invariant: "the reference's coverage", holds: exact },
   {
@@ -96,7 +106,7 @@ export const PAGE_CASES = [
     name: `7 coplanar, ${name}`, scene, twice: true,
     invariant: onePlane ? 'the same picture in every run, and the triangle drawn first keeps the overlap (no depth-order mistake)'
                         : 'the same picture in every run (snapping moved the vertices off one plane: the nearer wins, as the reference decides)',
-    holds: (m) => m.sameTwice && (!onePlane || m.depthOrder === 0),
+    holds: (m) => verdict(m.sameTwice, onePlane ? ordered(m) : true),
   })),
   {
     // The page's own checker texture (the Vitest suite's reads u off a coded one): a
@@ -126,7 +136,7 @@ async function pageFindings(page) {
                       background: BACKGROUND, ...c.options };
     const judged = rasters.filter((r) => !c.rasters || c.rasters.includes(r));
     const measured = await page.evaluate(drawCase, { mesh: anchored(c.scene), options, rasters: judged, twice: !!c.twice });
-    for (const raster of judged) rows.push({ case: c.name, raster, invariant: c.invariant, holds: !!c.holds(measured[raster]), ...shown(measured[raster]) });
+    for (const raster of judged) rows.push({ case: c.name, raster, invariant: c.invariant, holds: verdict(c.holds(measured[raster])), ...shown(measured[raster]) });
   }
   return rows;
 }

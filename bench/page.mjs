@@ -1,7 +1,7 @@
 // What the benchmarks share: their options, and the built page (dist/) opened in
 // headless Chromium under vite preview, which sends COOP/COEP (the shared-memory
 // path), with window.easel ready.
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -17,6 +17,15 @@ export function option(name, fallback) {
 
 /** Whether --name is on the command line. */
 export const flag = (name) => process.argv.includes(`--${name}`);
+
+/** Where a run's results go: --out, else bench/results/ (the repository's results)
+ * with --save, else bench/out/ (ignored by git), so that a quick or partial run
+ * never replaces the full set by accident. */
+export function resultsDir() {
+  const out = option('out', '');
+  if (out) return path.resolve(out);
+  return path.join(root, flag('save') ? 'bench/results' : 'bench/out');
+}
 
 export const median = (values) => {
   const s = [...values].sort((a, b) => a - b);
@@ -67,11 +76,15 @@ export async function withBenchPage({ port, viewport }, measure) {
       page = await openEasel(browser, url, viewport);
       return page;
     };
-    const environment = await page.evaluate(() => ({
-      browser: navigator.userAgent,
-      cores: navigator.hardwareConcurrency,
-      isolated: crossOriginIsolated,
-    }));
+    const environment = {
+      ...(await page.evaluate(() => ({
+        browser: navigator.userAgent,
+        cores: navigator.hardwareConcurrency,
+        isolated: crossOriginIsolated,
+      }))),
+      browserVersion: browser.version(),
+      ...commitMeasured(),
+    };
     return await measure(page, environment, reopen);
   } finally {
     await browser.close();
@@ -79,9 +92,20 @@ export async function withBenchPage({ port, viewport }, measure) {
   }
 }
 
-/** Writes a result file under bench/results/ and says so, with the browser it ran in. */
-export function writeResult(name, environment, result, dir = path.join(root, 'bench/results')) {
+/** The commit measured, and whether the code had changes beside it (results and the
+ * files setup places do not count); nulls outside a git checkout. */
+export function commitMeasured() {
+  const git = (...args) => spawnSync('git', args, { cwd: root, encoding: 'utf8' });
+  const head = git('rev-parse', 'HEAD');
+  if (head.status !== 0) return { commit: null, dirty: null };
+  const changes = git('status', '--porcelain', '--untracked-files=no', '--', '.', ':!bench/results', ':!web/public');
+  return { commit: head.stdout.trim(), dirty: changes.stdout.trim() !== '' };
+}
+
+/** Writes a result file into `dir` and says so, with the browser and commit it measured. */
+export function writeResult(name, environment, result, dir = resultsDir()) {
   fs.mkdirSync(dir, { recursive: true });
   fs.writeFileSync(path.join(dir, name), JSON.stringify(result, null, 2));
-  console.log(`bench: ${environment.browser.match(/Chrome\/[\d.]+/)?.[0]}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}; wrote ${path.relative(root, path.join(dir, name))}`);
+  const commit = environment.commit ? `, commit ${environment.commit.slice(0, 7)}${environment.dirty ? ' with changes' : ''}` : '';
+  console.log(`bench: Chromium ${environment.browserVersion}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}${commit}; wrote ${path.relative(root, path.join(dir, name))}`);
 }

@@ -9,18 +9,23 @@
 //   npm run bench -- --quick            a reduced set in under two minutes, for CI
 //   npm run bench -- --models teapot,spot --renderers easel:halfspace,webgl2
 //   npm run bench -- --plan tiny        two rows, in seconds: checks the benchmark itself
-//   npm run bench -- --out <dir>        results there instead, and not shown in the page
+//   npm run bench -- --save             the repository's results: into bench/results/
+//   npm run bench -- --out <dir>        results there instead
 //
-// Writes bench/results/latest.json, latest.md, speed-error.svg and
-// time-triangles.svg, and copies the JSON and the plots to web/public/bench/ for the
-// demo's Benchmarks view. It never fails because a figure is slow: it exits
+// Writes latest.json (with the commit, browser, core count and date it measured),
+// latest.md, speed-error.svg and time-triangles.svg into bench/out/ (ignored by git).
+// Only --save writes them to bench/results/, the results the repository keeps, and
+// copies the JSON and the plots to web/public/bench/ for the demo's Benchmarks
+// view; a quick or partial run never replaces the full set by accident. It never
+// fails because a figure is slow: it exits
 // non-zero only when it cannot measure (the page does not load, a renderer errors).
 // The plans, the in-page measurement, the plots and the report are shared with
 // that view (web/src/ui/benchmarks/).
 import fs from 'node:fs';
 import path from 'node:path';
 import { measureHardCases } from './hard-cases.mjs';
-import { flag, option, root, withBenchPage, writeResult } from './page.mjs';
+import { flag, option, resultsDir, root, withBenchPage, writeResult } from './page.mjs';
+import { placeResults } from './place-results.mjs';
 import * as f from '../web/src/ui/benchmarks/format.js';
 import { costFits } from '../web/src/ui/benchmarks/fit.js';
 import { measureRow } from '../web/src/ui/benchmarks/measure.js';
@@ -33,7 +38,6 @@ const only = (name) => option(name, '').split(',').filter(Boolean);
 const onlyModels = only('models');
 const onlyRenderers = only('renderers');
 const port = Number(option('port', 4274)); // not 4190: fetch refuses that port (sieve)
-const out = option('out', '');
 
 /** The plan, narrowed to the models and renderers asked for on the command line. */
 function chosenPlan() {
@@ -83,7 +87,7 @@ async function measureRows(reopen, specs) {
 }
 
 function writeOutputs(result, environment) {
-  const results = out ? path.resolve(out) : path.join(root, 'bench/results');
+  const results = resultsDir();
   writeResult('latest.json', environment, result, results);
   const files = {
     'latest.md': markdownReport(result),
@@ -91,12 +95,12 @@ function writeOutputs(result, environment) {
     'time-triangles.svg': timeTrianglesPlot(result.rows),
   };
   for (const [name, text] of Object.entries(files)) fs.writeFileSync(path.join(results, name), text);
-  if (out) return;
-  // The demo's Benchmarks view fetches these (./bench/ in the page).
-  const page = path.join(root, 'web/public/bench');
-  fs.mkdirSync(page, { recursive: true });
-  for (const name of ['latest.json', 'speed-error.svg', 'time-triangles.svg']) fs.copyFileSync(path.join(results, name), path.join(page, name));
-  console.log(`bench: wrote bench/results/{${Object.keys(files).join(',')}}; copied the JSON and the plots to web/public/bench/`);
+  console.log(`bench: wrote ${path.relative(root, results) || results}/{${Object.keys(files).join(',')}}`);
+  if (results !== path.join(root, 'bench/results')) {
+    console.log('bench: the repository\'s results (bench/results/) are unchanged: --save writes there');
+    return;
+  }
+  placeResults({ force: true });
 }
 
 async function main() {

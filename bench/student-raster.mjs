@@ -10,8 +10,8 @@
 //   vite build && node bench/student-raster.mjs [--frames 60] [--rounds 3] [--shading flat] [--contract off]
 //
 // Checks the pictures too: the accessor stage must draw exactly what the direct one
-// draws, and both are compared with the reference. Writes
-// bench/results/student-raster.json and prints a table.
+// draws, and both are compared with the reference. Prints a table and writes
+// student-raster.json to bench/out/ (bench/results/ with --save, or --out <dir>).
 import fs from 'node:fs';
 import path from 'node:path';
 import { median, option, root, withBenchPage, writeResult } from './page.mjs';

@@ -72,11 +72,8 @@ fi
 ) 9>/tmp/easel-models.lock
 
 # The demo's Benchmarks view shows the results measured for the repository
-# (bench/results/) until `npm run bench` measures this machine's.
-if [ ! -f web/public/bench/latest.json ] && [ -f bench/results/latest.json ]; then
-  mkdir -p web/public/bench
-  cp bench/results/latest.json bench/results/speed-error.svg bench/results/time-triangles.svg web/public/bench/
-fi
+# (bench/results/), refreshed when those are newer than its copy.
+node bench/place-results.mjs
 
 # ---- 4. the WebAssembly module --------------------------------------------------
 # The Makefile is incremental; the lock keeps concurrent builds of this tree apart.

@@ -22,7 +22,9 @@ const row = (model: string, renderer: string, fps: number, meanDiff: number) => 
 
 const LATEST = {
   browser: 'HeadlessChrome/156.0.0.0',
+  browserVersion: '156.0.8078.73',
   cores: 2,
+  commit: 'c0ffee0123456789c0ffee0123456789c0ffee01',
   width: 800,
   height: 600,
   plan: 'quick',
@@ -50,7 +52,8 @@ test('shows the latest results: a line per row, and the plots', async ({ page, p
   // Speed against error: one point per renderer and model; time against triangles:
   // the two teapot rows on its ladder.
   await expect(points(page)).toHaveCount(3 + 2);
-  await expect(page.locator('dialog#benchmarks .caption')).toContainText('the quick set, 3 rows');
+  await expect(page.locator('dialog#benchmarks .caption')).toHaveText(
+    'measured on Chromium 156.0.8078.73 (headless), 2 cores, 12 Dec 2026, commit c0ffee0, not in this browser · the quick set, 3 rows');
   await expect(page.locator('dialog#benchmarks .chip')).toHaveText('halfspace 1/1');
   await page.keyboard.press('Escape');
   await expect(page.locator('dialog#benchmarks')).toBeHidden();

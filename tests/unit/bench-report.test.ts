@@ -16,7 +16,10 @@ const rows = [
 
 const result: BenchResult = {
   browser: 'Mozilla/5.0 (X11; Linux x86_64) AppleWebKit/537.36 (KHTML, like Gecko) HeadlessChrome/156.0.0.0 Safari/537.36',
+  browserVersion: '156.0.8078.73',
   cores: 2,
+  commit: '0123456789abcdef0123456789abcdef01234567',
+  dirty: false,
   width: 800,
   height: 600,
   isolated: true,
@@ -28,6 +31,7 @@ const result: BenchResult = {
     { case: 'closed mesh', raster: 'halfspace', invariant: 'every covered pixel exactly once', holds: true, doubleHits: 0, psnr: null },
     { case: 'far off screen', raster: 'dda', invariant: 'covers what the oracle covers', holds: false, coverage: 0.00123456, note: 'x | y' },
     { case: 'closed mesh', raster: 'dda', invariant: 'every covered pixel exactly once', holds: true, doubleHits: 0, psnr: Infinity },
+    { case: 'closed mesh', raster: 'canvas2d', invariant: 'every covered pixel exactly once', holds: null, coverage: 0 },
   ],
   missing: ['bunny'],
   failures: [{ what: 'dragon, gouraud, canvas2d', message: 'the page crashed' }],
@@ -45,17 +49,21 @@ describe('the report', () => {
 
   test('says where and how it was measured', () => {
     expect(md.startsWith('# Speed against error\n')).toBe(true);
-    expect(md).toContain('Chromium 156 (headless) on 2 cores at 800 × 600, cross-origin isolated');
+    expect(md).toContain('Chromium 156.0.8078.73 (headless) on 2 cores at 800 × 600, cross-origin isolated, commit `0123456`:');
+    expect(markdownReport({ ...result, dirty: true })).toContain('commit `0123456` with uncommitted changes:');
     expect(md).toContain('the quick set (`npm run bench -- --quick`), 8 rows in 61 s');
   });
 
-  test("sets the paper's Table 1 beside ours, Spot standing in for the X-Wing", () => {
+  test("sets the paper's Table 1 beside ours, Spot standing in for the X-Wing, with the triangles measured", () => {
     const paper = section(md, 'Table 1');
-    expect(paper).toContain('| model | triangles | paper | easel:halfspace | webgl2 |');
-    expect(paper).toContain('| Teapot | 2,256 | 42.7 | 418 | 111 |');
-    expect(paper).toContain('| X-Wing (paper) / Spot (here) | 6,124 / 5,856 | 36.5 | 433 | — |');
-    expect(paper).toContain('| Bunny | 69,451 | 11.3 | — | — |');
-    expect(paper).toMatch(/\| Dragon \| 871,414 \| 1\.4 \| [\d.]+ \| — \|/);
+    expect(paper).toContain('| model | triangles (paper) | triangles (measured) | paper | easel:halfspace | webgl2 |');
+    expect(paper).toContain('| Teapot | 2,256 | 2,256 | 42.7 | 418 | 111 |');
+    expect(paper).toContain('| X-Wing (paper) / Spot (here) | 6,124 | 5,856 | 36.5 | 433 | — |');
+    expect(paper).toContain('| Bunny | 69,451 | — | 11.3 | — | — |');
+    expect(paper).toMatch(/\| Dragon \| 871,414 \| 871,414 \| 1\.4 \| [\d.]+ \| — \|/);
+    // A bunny of another count is printed as measured, not as the paper's.
+    const other = markdownReport({ ...result, rows: [...rows, row({ model: 'bunny', triangles: 69666, renderer: 'easel:halfspace', fps: 80 })] });
+    expect(section(other, 'Table 1')).toContain('| Bunny | 69,451 | 69,666 | 11.3 | 80.0 | — |');
     expect(paper).toContain('2.6 GHz Xeon Mac');
   });
 
@@ -90,6 +98,8 @@ describe('the report', () => {
     expect(hard).toContain('### dda: 1 of 2 hold');
     expect(hard.slice(hard.indexOf('### dda'))).toContain('| closed mesh | every covered pixel exactly once | holds | doubleHits 0; psnr ∞ |');
     expect(hard).toContain('| far off screen | covers what the oracle covers | **fails** | coverage 0.001235; note x \\| y |');
+    expect(hard).toContain('### canvas2d: 0 of 1 hold, 1 not measured');
+    expect(hard).toContain('| closed mesh | every covered pixel exactly once | not measured | coverage 0 |');
   });
 
   test('names what it could not measure', () => {

@@ -33,9 +33,9 @@ export const mib2 = (bytes) => `${(bytes / 2 ** 20).toFixed(2)} MiB`;
 export const capitalized = (word) => word[0].toUpperCase() + word.slice(1);
 
 /** "Chromium 156 (headless)" from a user agent string. */
-export function browserName(userAgent) {
+export function browserName(userAgent, version) {
   const chrome = /(Headless)?Chrome\/(\d+)/.exec(userAgent);
-  if (chrome) return `Chromium ${chrome[2]}${chrome[1] ? ' (headless)' : ''}`;
+  if (chrome) return `Chromium ${version ?? chrome[2]}${chrome[1] ? ' (headless)' : ''}`;
   const firefox = /Firefox\/(\d+)/.exec(userAgent);
   if (firefox) return `Firefox ${firefox[1]}`;
   const safari = /Version\/(\d+)[\d.]* Safari/.exec(userAgent);

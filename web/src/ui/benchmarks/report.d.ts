@@ -6,15 +6,22 @@ export interface HardCase {
   case: string;
   raster: string;
   invariant: string;
-  holds: boolean;
+  /** null: the renderer does not measure what the invariant needs. */
+  holds: boolean | null;
   /** A figure; null where JSON could not hold it (an infinite PSNR). */
   [figure: string]: number | string | boolean | null;
 }
 
 /** latest.json: the fields, then extras. */
 export interface BenchResult {
+  /** The user agent string. */
   browser: string;
+  /** The browser's full version, where the benchmark could read it ("156.0.8078.73"). */
+  browserVersion?: string;
   cores: number;
+  /** The commit measured, and whether the tree had uncommitted changes to it. */
+  commit?: string | null;
+  dirty?: boolean | null;
   width: number;
   height: number;
   rows: Row[];

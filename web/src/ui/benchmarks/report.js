@@ -32,9 +32,10 @@ function heading(result) {
   const set = result.plan === 'full' ? 'the full set (`npm run bench`)' : `the ${result.plan} set (\`npm run bench -- --${result.plan}\`)`;
   const when = result.date ? `${result.date.slice(0, 10)}, ` : '';
   const took = result.elapsedS ? ` in ${Math.round(result.elapsedS)} s` : '';
+  const commit = result.commit ? `, commit \`${result.commit.slice(0, 7)}\`${result.dirty ? ' with uncommitted changes' : ''}` : '';
   return `# Speed against error
 
-Measured ${when}in ${f.browserName(result.browser)} on ${result.cores} cores at ${result.width} × ${result.height}${result.isolated ? ', cross-origin isolated' : ''}: ${set}, ${result.rows.length} rows${took}.
+Measured ${when}in ${f.browserName(result.browser, result.browserVersion)} on ${result.cores} cores at ${result.width} × ${result.height}${result.isolated ? ', cross-origin isolated' : ''}${commit}: ${set}, ${result.rows.length} rows${took}.
 Frame times are medians (and 95th percentiles) over back-to-back frames after a warm-up, presenting included.
 Errors are against the exact reference renderer (\`wasm/src/reference/\`) and, for information, against WebGL2's picture of the same frame:
 coverage is the share of pixels covered in one picture and not in the other; colour differences are per channel, 0 to 255; PSNR is ∞ for equal pictures.
@@ -44,20 +45,19 @@ The machine is shared, so figures compare within one run.`;
 function paperTable(rows) {
   const renderers = renderersOf(rows);
   const body = PAPER_TABLE.map((p) => {
-    const ours = rows.find((r) => r.model === p.model);
+    const ours = rows.find((r) => r.model === p.model && r.tessellation === undefined);
     const name = p.standIn ? `${p.name} (paper) / ${p.standIn} (here)` : p.name;
-    const triangles = p.standIn ? `${f.count(p.triangles)} / ${ours ? f.count(ours.triangles) : NONE}` : f.count(p.triangles);
     const cells = renderers.map((renderer) => {
       const row = find(rows, p.model, TABLE_MODE, renderer);
       return row ? f.fps(row.fps) : NONE;
     });
-    return [name, triangles, f.fps(p.fps), ...cells];
+    return [name, f.count(p.triangles), ours ? f.count(ours.triangles) : NONE, f.fps(p.fps), ...cells];
   });
   return `## Table 1: the paper's beside ours
 
-Frames per second. The paper's: Java on a 2.6 GHz Xeon Mac; ours: ${f.capitalized(TABLE_MODE)} shading with a z-buffer, in this browser (${NONE}: not in this run).
+Frames per second, and the triangles of each model: the paper's, and those of the model measured here. The paper's: Java on a 2.6 GHz Xeon Mac; ours: ${f.capitalized(TABLE_MODE)} shading with a z-buffer, in this browser (${NONE}: not in this run).
 
-${table(['model', 'triangles', 'paper', ...renderers], body)}`;
+${table(['model', 'triangles (paper)', 'triangles (measured)', 'paper', ...renderers], body)}`;
 }
 
 function errorCells(e) {
@@ -166,20 +166,24 @@ function figures(hardCase) {
     .join('; ');
 }
 
+/** A case's result: it holds, it fails, or the renderer does not measure what it needs. */
+const verdictWord = (holds) => (holds === null ? 'not measured' : holds ? 'holds' : '**fails**');
+
 function hardCases(cases) {
   if (!cases?.length) return '## Hard cases\n\nNot in this run.';
   const rasters = [...new Set(cases.map((c) => c.raster))];
   const sections = rasters.map((raster) => {
     const mine = cases.filter((c) => c.raster === raster);
-    const held = mine.filter((c) => c.holds).length;
-    const body = mine.map((c) => [c.case, c.invariant, c.holds ? 'holds' : '**fails**', figures(c)]);
-    return `### ${raster}: ${held} of ${mine.length} hold
+    const held = mine.filter((c) => c.holds === true).length;
+    const unmeasured = mine.filter((c) => c.holds === null).length;
+    const body = mine.map((c) => [c.case, c.invariant, verdictWord(c.holds), figures(c)]);
+    return `### ${raster}: ${held} of ${mine.length} hold${unmeasured ? `, ${unmeasured} not measured` : ''}
 
 ${table(['case', 'invariant', 'result', 'figures'], body, ['left', 'left', 'left', 'left'])}`;
   });
   return `## Hard cases, raster by raster
 
-Each case is a scene with the invariant it must keep (a case that fails is a finding).
+Each case is a scene with the invariant it must keep (a case that fails is a finding). A case is not measured where the renderer cannot show what its invariant needs: overdraw counts, or which triangle won a pixel.
 
 ${sections.join('\n\n')}`;
 }

@@ -38,11 +38,23 @@ function hardCaseSummary(cases: HardCase[] | undefined): HTMLElement | null {
     'Hard cases: ',
     ...rasters.map((raster) => {
       const mine = cases.filter((c) => c.raster === raster);
-      const held = mine.filter((c) => c.holds).length;
-      const failed = mine.filter((c) => !c.holds).map((c) => c.case).join(', ');
-      return h('span', { class: held === mine.length ? 'chip' : 'chip failing', title: failed ? `fails: ${failed}` : 'every case holds' }, `${raster} ${held}/${mine.length}`);
+      const measured = mine.filter((c) => c.holds !== null);
+      const held = measured.filter((c) => c.holds).length;
+      const failed = measured.filter((c) => !c.holds).map((c) => c.case).join(', ');
+      const title = (failed ? `fails: ${failed}` : 'every measured case holds') + (measured.length < mine.length ? `; ${mine.length - measured.length} not measured` : '');
+      return h('span', { class: failed ? 'chip failing' : 'chip', title }, `${raster} ${held}/${measured.length}`);
     }),
   );
+}
+
+/** Where results come from: "measured on Chromium 156 (headless), 2 cores, 17 Dec 2026,
+ * commit abc1234, not in this browser · the full set, 100 rows". */
+export function provenance(result: BenchResult): string {
+  const parts = [`${f.browserName(result.browser, result.browserVersion)}`, `${result.cores} cores`];
+  if (result.date) parts.push(new Date(result.date).toLocaleDateString('en-GB', { day: 'numeric', month: 'short', year: 'numeric' }));
+  if (result.commit) parts.push(`commit ${result.commit.slice(0, 7)}${result.dirty ? ' with changes' : ''}`);
+  const set = result.plan ? `the ${result.plan} set, ` : '';
+  return `measured on ${parts.join(', ')}, not in this browser · ${set}${result.rows.length} rows`;
 }
 
 export class BenchmarksView {
@@ -107,9 +119,7 @@ export class BenchmarksView {
     const result = await this.latest;
     if (this.source !== 'latest') return;
     if (!result) return this.showEmpty();
-    const when = result.date ? `${new Date(result.date).toLocaleString()} · ` : '';
-    const set = result.plan ? `the ${result.plan} set, ` : '';
-    this.showResults(result.rows, `${when}${f.browserName(result.browser)}, ${result.cores} cores · ${set}${result.rows.length} rows`, hardCaseSummary(result.hardCases), true);
+    this.showResults(result.rows, provenance(result), hardCaseSummary(result.hardCases), true);
   }
 
   private showEmpty(): void {
