@@ -38,6 +38,10 @@ export default defineConfig({
     actionTimeout: 15_000,
     screenshot: 'only-on-failure',
     trace: 'retain-on-failure',
+    // The static server's page would install the site's service worker and be
+    // isolated after one reload; tests of the fallback path need it not to.
+    // tests/e2e/hosting.spec.ts allows it.
+    serviceWorkers: 'block',
   },
   webServer: [
     {

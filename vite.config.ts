@@ -3,18 +3,34 @@
 // build's worker script finds its .mjs beside it by name, so the files must stay
 // together and unrenamed.
 import { fileURLToPath } from 'node:url';
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
+
+import { contentSecurityPolicy, ISOLATION_HEADERS } from './web/public/site-policy.js';
 
 const page = (name: string) => fileURLToPath(new URL(`web/${name}`, import.meta.url));
 
+/** The site's Content Security Policy as a meta tag at the top of each page: the dev
+ * server's (which allows hot reload's WebSocket) when serving, the built site's after. */
+function securityPolicyMeta(): Plugin {
+  let dev = false;
+  return {
+    name: 'easel-security-policy',
+    configResolved: (config) => void (dev = config.command === 'serve'),
+    transformIndexHtml: () => [
+      { tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: contentSecurityPolicy({ dev }) }, injectTo: 'head-prepend' },
+    ],
+  };
+}
+
 // Cross-origin isolation gives the page SharedArrayBuffer, so the main thread can
 // read finished frames in the worker's memory in place (docs/design.md, Threads).
-const isolation = {
-  'Cross-Origin-Opener-Policy': 'same-origin',
-  'Cross-Origin-Embedder-Policy': 'require-corp',
-};
+// The policy goes in a header too: a worker takes its policy from its own script's
+// response, not from the page's meta tag.
+const devHeaders = { ...ISOLATION_HEADERS, 'Content-Security-Policy': contentSecurityPolicy({ dev: true }) };
+const builtHeaders = { ...ISOLATION_HEADERS, 'Content-Security-Policy': contentSecurityPolicy() };
 
 export default defineConfig({
+  plugins: [securityPolicyMeta()],
   root: 'web',
   publicDir: 'public',
   base: './', // relative URLs: dist/ works from any static path
@@ -36,11 +52,11 @@ export default defineConfig({
   server: {
     port: 5173,
     strictPort: true,
-    headers: isolation,
+    headers: devHeaders,
   },
   preview: {
     port: 4173,
     strictPort: true,
-    headers: isolation,
+    headers: builtHeaders,
   },
 });

@@ -1,15 +1,23 @@
 #!/usr/bin/env node
-// A plain static file server, as a static host that cannot set headers would be:
-// no Cross-Origin-Opener-Policy / Cross-Origin-Embedder-Policy, so the page is not
-// cross-origin isolated and takes its fallback path (frames handed over by transfer).
+// A plain static file server, as a static host without header control would be: no
+// Cross-Origin-Opener-Policy / Cross-Origin-Embedder-Policy, so the page is not
+// cross-origin isolated by the server. There the site's service worker isolates it
+// (after one reload), and where service workers are off the page takes its fallback
+// path (frames handed over by transfer). It does send the site's Content Security
+// Policy, as a host that lets a site set that one header would; with --bare it sends
+// none, as a host that sends no headers at all (GitHub Pages).
 //
-//   node scripts/serve-static.mjs [--dir dist] [--port 4180] [--host 127.0.0.1]
+//   node scripts/serve-static.mjs [--dir dist] [--port 4180] [--host 127.0.0.1] [--bare]
+//
+// --port 0 takes any free port; the line it prints names the one it took.
 //
 // .gz files are sent as they are (application/octet-stream, no Content-Encoding):
 // the page decompresses them itself.
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
+
+import { contentSecurityPolicy } from '../web/public/site-policy.js';
 
 function option(name, fallback) {
   const i = process.argv.indexOf(`--${name}`);
@@ -19,6 +27,7 @@ function option(name, fallback) {
 const dir = path.resolve(option('dir', 'dist'));
 const port = Number(option('port', process.env.EASEL_STATIC_PORT ?? 4180));
 const host = option('host', '127.0.0.1');
+const bare = process.argv.includes('--bare');
 
 const types = {
   '.html': 'text/html; charset=utf-8',
@@ -40,6 +49,8 @@ const types = {
   '.gz': 'application/octet-stream',
   '.woff2': 'font/woff2',
 };
+
+const POLICY = bare ? {} : { 'Content-Security-Policy': contentSecurityPolicy() };
 
 function send(res, status, body, type = 'text/plain; charset=utf-8') {
   res.writeHead(status, { 'Content-Type': type, 'Content-Length': Buffer.byteLength(body) });
@@ -74,6 +85,7 @@ const server = http.createServer((req, res) => {
       'Content-Type': types[path.extname(file).toLowerCase()] ?? 'application/octet-stream',
       'Content-Length': st.size,
       'Cache-Control': 'no-cache',
+      ...POLICY,
     });
     if (req.method === 'HEAD') return res.end();
     fs.createReadStream(file)
@@ -84,6 +96,7 @@ const server = http.createServer((req, res) => {
 
 server.listen(port, host, () => {
   if (!fs.existsSync(dir)) console.warn(`serve-static: warning: ${dir} does not exist (run vite build)`);
-  console.log(`serve-static: ${dir} on http://${host}:${port}/ (no COOP/COEP)`);
+  const what = bare ? 'no headers' : "the site's CSP, no COOP/COEP";
+  console.log(`serve-static: ${dir} on http://${host}:${server.address().port}/ (${what})`);
 });
 for (const sig of ['SIGINT', 'SIGTERM']) process.on(sig, () => process.exit(0));

@@ -303,6 +303,9 @@ test('dist/ on a static host without COOP/COEP: frames by transfer, the bunny re
   const state = await page.evaluate(() => ({ isolated: self.crossOriginIsolated, path: window.easel.stats().path }));
   expect(state.isolated).toBe(false);
   expect(state.path).toBe('transfer');
+  // Service workers are off here, so the site's could not isolate the page: it says why.
+  await expect(page.locator('#path')).toHaveText('Frames by transfer · page not isolated');
+  await expect(page.locator('#path')).toHaveAttribute('title', /not isolated: the service worker did not start \(registration was refused\)/);
   await page.evaluate(() => window.easel.load('bunny'));
   await expectSilhouette(page);
   const s = await page.evaluate(() => window.easel.stats());

@@ -9,7 +9,6 @@ import {
   locateError,
   originalColumn,
   rewriteHelpers,
-  syntaxErrorAt,
   type ModuleLoader,
 } from '../../web/src/engine/student-code';
 
@@ -74,10 +73,6 @@ describe('where an error is', () => {
     expect(errorMessage({ message: 'like an error' })).toBe('like an error');
   });
 
-  it('finds a syntax error by parsing', async () => {
-    expect(await syntaxErrorAt('export default function (f) {\n  let y = ;\n}')).toEqual({ line: 2, column: 11, message: 'Unexpected token' });
-    expect(await syntaxErrorAt('export default function (f) {}')).toBeNull();
-  });
 });
 
 describe('loading a stage from text', () => {
@@ -114,9 +109,47 @@ describe('loading a stage from text', () => {
 
   it('locates a syntax error, in the stage or in the helpers', async () => {
     const r = await loadStage('export default function (f) {\n  for (;;\n}\n', '', dataLoader);
-    expect(r).toEqual({ ok: false, error: { message: expect.stringMatching(/SyntaxError/), line: 3, column: 1 } });
+    expect(r).toEqual({ ok: false, error: { message: "Unexpected token", line: 3, column: 1 } });
     const h = await loadStage("import { a } from './helpers.js';\nexport default () => a;", 'export const a = {;', dataLoader);
-    expect(h).toEqual({ ok: false, error: { message: expect.stringMatching(/SyntaxError/), line: 1, column: 19, module: 'helpers' } });
+    expect(h).toEqual({ ok: false, error: { message: "Unexpected token", line: 1, column: 19, module: "helpers" } });
+  });
+
+  it('finds a syntax error by parsing, before anything runs', async () => {
+    const r = await loadStage("globalThis.ran = true;\nexport default function (f) {\n  let y = ;\n}", '', dataLoader);
+    expect(r).toEqual({ ok: false, error: { message: 'Unexpected token', line: 3, column: 11 } });
+    expect((globalThis as { ran?: boolean }).ran).toBeUndefined();
+  });
+
+  it("refuses every import but './helpers.js', where it is written", async () => {
+    const blocked = async (stage: string, helpers = '') => {
+      const r = await loadStage(stage, helpers, dataLoader);
+      return r.ok ? 'loaded' : r.error;
+    };
+    const only = "is blocked by the site's policy: a stage may import only from './helpers.js' (the helpers tab), with an import declaration";
+    expect(await blocked("import x from 'http://127.0.0.1:9/x.js';\nexport default () => x;")).toEqual({
+      message: `importing 'http://127.0.0.1:9/x.js' ${only}`,
+      line: 1,
+      column: 1,
+    });
+    expect(await blocked("export default () => 1;\n  export * from 'data:text/javascript,export const a = 1';")).toEqual({
+      message: `importing 'data:text/javascript,export const a = 1' ${only}`,
+      line: 2,
+      column: 3,
+    });
+    expect(await blocked("export { a } from './other.js';\nexport default () => 1;")).toMatchObject({ message: `importing './other.js' ${only}` });
+    // A dynamic import anywhere, whatever its argument, even one that never runs.
+    expect(await blocked("export default function (f) {\n  if (false) return import('./helpers.js');\n}")).toEqual({
+      message: `import() ${only}`,
+      line: 2,
+      column: 21,
+    });
+    // The helpers module imports nothing; the error is located in it.
+    expect(await blocked("import { a } from './helpers.js';\nexport default () => a;", "export const a = 1;\nconst m = import('https://example.org/m.js');")).toEqual({
+      message: "import() is blocked by the site's policy: helpers.js cannot import other modules: keep everything it needs in this file",
+      line: 2,
+      column: 11,
+      module: 'helpers',
+    });
   });
 
   it("locates an error thrown by a module's top level", async () => {

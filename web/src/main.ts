@@ -4,14 +4,16 @@ import { installAutomation, registerPanel } from './engine/automation';
 import { Presenter } from './engine/present';
 import { Renderer } from './engine/renderer';
 import { studentHost } from './engine/student-host';
+import { isolatePage } from './isolation';
 import { Demo } from './ui/demo';
 
 async function start() {
+  await isolatePage();
   const root = document.getElementById('app')!;
   // The code panel (CodeMirror, acorn) and its starters load while the render thread starts.
   const panelModule = Promise.all([import('./panel/panel'), import('./panel/starters')]);
-  // Shared memory needs a cross-origin isolated page (COOP/COEP headers); a static
-  // host without them gets the plain build, and frames travel by transfer.
+  // Shared memory needs a cross-origin isolated page (COOP/COEP headers, or the
+  // service worker's); without it the plain build, and frames travel by transfer.
   const shared = self.crossOriginIsolated === true && typeof SharedArrayBuffer !== 'undefined';
   const renderer = new Renderer();
   const canvas = document.createElement('canvas');

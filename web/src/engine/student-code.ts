@@ -8,7 +8,11 @@
 // Lines stay where they were; on a line with the specifier, columns after it moved
 // by the difference in length, and are moved back when an error is reported.
 //
+// Before anything is imported, both modules are parsed: a module that does not
+// parse, or that imports what the site's policy refuses, goes no further (refusal).
+//
 // Nothing here runs per frame.
+import { parse, type Node, type Program } from 'acorn';
 
 /** The stage's own source, or the helpers module it imports. Line and column from 1. */
 export interface LocatedError {
@@ -103,21 +107,72 @@ export function locateError(error: unknown, modules: StageModules): LocatedError
   return { message };
 }
 
-/**
- * Where a module fails to parse. V8 rejects an import with a bare SyntaxError (no
- * position for a module made from text), so the text is parsed again with acorn,
- * the parser the panel checks with. Null when acorn accepts it.
- */
-export async function syntaxErrorAt(source: string): Promise<{ line: number; column: number; message: string } | null> {
-  const { parse } = await import('acorn');
+/** Which of the two modules a text is. */
+export type ModuleKind = 'stage' | 'helpers';
+
+/** A module's text as acorn reads it: the parser of the panel's check and of the
+ * render thread's, so both find the same errors. */
+export type Parsed = { ok: true; program: Program } | { ok: false; error: LocatedError };
+
+// acorn's SyntaxError carries loc { line (from 1), column (from 0) } and repeats it
+// at the end of the message: "Unexpected token (3:4)".
+export function parseModule(source: string): Parsed {
   try {
-    parse(source, { ecmaVersion: 'latest', sourceType: 'module' });
-    return null;
+    return { ok: true, program: parse(source, { ecmaVersion: 'latest', sourceType: 'module', locations: true }) };
   } catch (error) {
     const e = error as { message?: string; loc?: { line: number; column: number } };
-    if (!e.loc) return null;
-    return { line: e.loc.line, column: e.loc.column + 1, message: String(e.message ?? '').replace(/\s*\(\d+:\d+\)$/, '') };
+    const message = String(e.message ?? error).replace(/\s*\(\d+:\d+\)$/, '');
+    return { ok: false, error: e.loc ? { message, line: e.loc.line, column: e.loc.column + 1 } : { message } };
   }
+}
+
+type AnyNode = Node & { source?: { value?: unknown } | null };
+
+/** Every node of the tree, depth first, in source order. */
+function* nodes(node: AnyNode): Generator<AnyNode> {
+  yield node;
+  for (const value of Object.values(node)) {
+    for (const child of Array.isArray(value) ? value : [value]) {
+      if (child && typeof child === 'object' && typeof (child as Node).type === 'string') yield* nodes(child as AnyNode);
+    }
+  }
+}
+
+/** What a node imports from elsewhere: the specifier, 'import()' for a dynamic
+ * import (whose URL is known only when it runs), or null for no import. */
+function importedBy(node: AnyNode): string | null {
+  if (node.type === 'ImportExpression') return 'import()';
+  const declares = node.type === 'ImportDeclaration' || node.type === 'ExportAllDeclaration' || node.type === 'ExportNamedDeclaration';
+  return declares && node.source ? String(node.source.value) : null;
+}
+
+const MAY_IMPORT: Record<ModuleKind, string> = {
+  stage: `a stage may import only from '${HELPERS_SPECIFIER}' (the helpers tab), with an import declaration`,
+  helpers: 'helpers.js cannot import other modules: keep everything it needs in this file',
+};
+
+/**
+ * The first import in a module that the site's policy refuses, where it is written.
+ * A stage may import './helpers.js' and nothing else; the helpers module, nothing.
+ * Imports are syntax, not calls, so this is where they are confined, in the panel
+ * and again in the thread that loads the module (confine.ts confines the calls).
+ */
+export function refusedImport(program: Program, kind: ModuleKind): LocatedError | null {
+  for (const node of nodes(program as AnyNode)) {
+    const specifier = importedBy(node);
+    if (specifier === null || (kind === 'stage' && specifier === HELPERS_SPECIFIER)) continue;
+    const what = specifier === 'import()' ? 'import()' : `importing '${specifier}'`;
+    const at = node.loc!.start;
+    return { message: `${what} is blocked by the site's policy: ${MAY_IMPORT[kind]}`, line: at.line, column: at.column + 1 };
+  }
+  return null;
+}
+
+/** Why a module must not load: it does not parse (what the parser cannot read is not
+ * run, even where the browser could), or it imports what the policy refuses. */
+function refusal(source: string, kind: ModuleKind): LocatedError | null {
+  const parsed = parseModule(source);
+  return parsed.ok ? refusedImport(parsed.program, kind) : parsed.error;
 }
 
 /** How modules are made from text and imported: Blob URLs in the browser. */
@@ -142,7 +197,13 @@ export type StudentStage = (frame: unknown) => unknown;
  * so state a module keeps starts again with each Run.
  */
 export async function loadStage(source: string, helpers: string, loader: ModuleLoader = blobLoader): Promise<LoadResult<StudentStage>> {
+  const refused = refusal(source, 'stage');
+  if (refused) return { ok: false, error: refused };
   const usesHelpers = /(['"])\.\/helpers\.js\1/.test(source);
+  if (usesHelpers) {
+    const helpersRefused = refusal(helpers, 'helpers');
+    if (helpersRefused) return { ok: false, error: { ...helpersRefused, module: 'helpers' } };
+  }
   let helpersURL: string | null = null;
   const urls: string[] = [];
   try {
@@ -153,7 +214,7 @@ export async function loadStage(source: string, helpers: string, loader: ModuleL
         await loader.import(helpersURL);
       } catch (error) {
         const modules: StageModules = { stageURL: '', helpersURL, shifts: [] };
-        return { ok: false, error: await loadFailure(error, helpers, modules, 'helpers') };
+        return { ok: false, error: loadFailure(error, modules, 'helpers') };
       }
     }
     const rewritten = helpersURL ? rewriteHelpers(source, helpersURL) : { source, shifts: [] };
@@ -164,7 +225,7 @@ export async function loadStage(source: string, helpers: string, loader: ModuleL
     try {
       namespace = await loader.import(stageURL);
     } catch (error) {
-      return { ok: false, error: await loadFailure(error, source, modules, 'stage') };
+      return { ok: false, error: loadFailure(error, modules, 'stage') };
     }
     const stage = namespace.default;
     if (typeof stage !== 'function') {
@@ -181,17 +242,12 @@ export async function loadStage(source: string, helpers: string, loader: ModuleL
 }
 
 /** An import that failed: an error thrown by the module's top level (located by its
- * stack), a syntax error (located by parsing), or an import that could not link. */
-async function loadFailure(error: unknown, text: string, modules: StageModules, module: 'stage' | 'helpers'): Promise<LocatedError> {
+ * stack), or an import that could not link. Syntax errors never get here: the module
+ * was parsed before it was imported (refusal). */
+function loadFailure(error: unknown, modules: StageModules, module: 'stage' | 'helpers'): LocatedError {
   const located = locateError(error, modules);
   located.message = plainURLs(located.message, modules);
-  if (located.line !== undefined) return located;
-  const where = module === 'helpers' ? { module } : {};
-  if (error instanceof SyntaxError || (error as Error)?.name === 'SyntaxError') {
-    const at = await syntaxErrorAt(text).catch(() => null);
-    if (at) return { message: located.message, line: at.line, column: at.column, ...where };
-  }
-  return { ...located, ...where };
+  return located.line === undefined && module === 'helpers' ? { ...located, module } : located;
 }
 
 /** Messages name the modules as the student knows them, not by their Blob URLs. */

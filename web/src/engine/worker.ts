@@ -5,11 +5,16 @@
 // - the requests (requests.ts): loading models, setting options, reading results,
 //   each answered by one reply, and the student's stages (compiled here, run by
 //   the loop in their slots: stage-slots.ts).
+//
+// Student code runs here, so the thread is confined to the site before anything
+// else happens (confine.ts).
+import { confineToSite } from './confine';
 import { RenderLoop, type WorkerScope } from './render-loop';
 import { Requests } from './requests';
 import type { ToWorker } from './protocol';
 import { StageSlots } from './stage-slots';
 
+confineToSite();
 const scope = self as unknown as WorkerScope & { onmessage: ((event: MessageEvent<ToWorker>) => void) | null };
 const requests = new Requests(new RenderLoop(scope, new StageSlots()), scope);
 scope.onmessage = (event) => requests.handle(event.data);

@@ -3,6 +3,8 @@
 // the picture the student is looking at. Student code runs here as it does in the
 // render thread (compiled from text, in its stage slot, checked after it); a
 // check that runs away is the page's to stop (checker.ts): it ends this thread.
+// Like the render thread, it is confined to the site first (confine.ts).
+import { confineToSite } from '../engine/confine';
 import { EaselCore, type StageName } from '../engine/core';
 import { runChecks, type CheckResult } from '../engine/lab-check';
 import { LabRunner } from '../engine/lab-runner';
@@ -10,6 +12,7 @@ import { fetchBytes, fetchModelIndex } from '../engine/models';
 import type { FromCheckThread, ToCheckThread } from './check-protocol';
 import { LAB_CHECKS } from './checks';
 
+confineToSite();
 const scope = self as unknown as { postMessage(m: FromCheckThread, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToCheckThread>) => void) | null };
 const BEAT: FromCheckThread = { type: 'beat' };
 let runner: LabRunner | null = null;

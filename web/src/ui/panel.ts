@@ -1,6 +1,7 @@
 // The side panel: what to draw and how. It shows the demo's state and reports what
 // the user picks; the demo decides what that means (ui/demo.ts).
 import { DEBUG_VIEWS, SHADINGS, type DebugView, type Shading } from '../engine/renderer';
+import { isolationNote } from '../isolation';
 import { formatCount, h } from './dom';
 
 export interface PanelState {
@@ -123,7 +124,7 @@ export class Panel {
       section('Canvas', h('div', { class: 'row' }, this.sizeSelect), this.toggle('continuous', 'Render continuously')),
       h(
         'footer',
-        { class: 'path', id: 'path', title: 'How finished frames reach the page' },
+        { class: 'path', id: 'path', title: `How finished frames reach the page${isolationNote() ? `; not isolated: ${isolationNote()}` : ''}` },
         path === 'shared' ? 'Shared memory · double-buffered' : 'Frames by transfer · page not isolated',
       ),
     );

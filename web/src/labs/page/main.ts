@@ -3,6 +3,7 @@
 // afresh.
 import '../../ui/style.css';
 import './labs.css';
+import { isolatePage } from '../../isolation';
 import { BUILT, findLab } from '../catalog';
 import { LabChecker } from '../checker';
 import { installLabAutomation, type LabPageControls } from './automation';
@@ -10,6 +11,7 @@ import { mountIndex } from './index-view';
 import { mountLab } from './lab-view';
 
 async function start(): Promise<void> {
+  await isolatePage();
   const root = document.getElementById('app')!;
   const checker = new LabChecker(new URL('wasm/', document.baseURI).href);
   const route = decodeURIComponent(location.hash.replace(/^#\/?/, ''));
