@@ -3,7 +3,7 @@
 // (Vite: dist/ is what the end-to-end tests serve statically), then end-to-end tests
 // (Playwright, Debian's Chromium). Counts come from each runner's JSON report, and
 // the last line printed is the sum over both runners (skips, such as a model file
-// this machine lacks, are counted on the line before it):
+// this machine lacks, are counted and named on the lines before it):
 //
 //   N passed, N failed
 //
@@ -83,6 +83,25 @@ function hasSpecs(dir) {
 
 const total = { passed: 0, failed: 0, skipped: 0 };
 const notes = [];
+/** What was skipped, by name, so a skip is never silent. */
+const skippedNames = [];
+
+/** Vitest's report: the tests it did not run. */
+function vitestSkips(report) {
+  return (report.testResults ?? []).flatMap((file) =>
+    (file.assertionResults ?? [])
+      .filter((a) => ['pending', 'skipped', 'todo'].includes(a.status))
+      .map((a) => `${path.relative(root, file.name)} › ${a.fullName ?? a.title}`),
+  );
+}
+
+/** Playwright's report: the tests it skipped, through every nested suite. */
+function playwrightSkips(suite) {
+  const here = (suite.specs ?? []).flatMap((spec) =>
+    (spec.tests ?? []).some((t) => t.status === 'skipped') ? [`${spec.file} › ${spec.title}`] : [],
+  );
+  return [...here, ...(suite.suites ?? []).flatMap(playwrightSkips)];
+}
 
 function count(runner, passed, failed, skipped, code) {
   // A non-zero exit with no failing test is still a failure (an unhandled error,
@@ -120,6 +139,7 @@ fs.mkdirSync(reports, { recursive: true });
     ).length;
     count('unit', r.numPassedTests ?? 0, (r.numFailedTests ?? 0) + brokenFiles,
       (r.numPendingTests ?? 0) + (r.numTodoTests ?? 0), code);
+    skippedNames.push(...vitestSkips(r));
   }
 }
 
@@ -167,9 +187,11 @@ if (!hasSpecs(path.join(root, 'tests/e2e'))) {
     // Errors outside any test (a web server that did not start, a spec that does not load).
     const outside = (r.errors ?? []).length;
     count('e2e', (s.expected ?? 0) + (s.flaky ?? 0), (s.unexpected ?? 0) + outside, s.skipped ?? 0, code);
+    skippedNames.push(...(r.suites ?? []).flatMap(playwrightSkips));
   }
 }
 
 console.log(`\ntest: ${notes.join('; ')}${total.skipped ? `; ${total.skipped} skipped in all` : ''}`);
+for (const name of skippedNames) console.log(`test: skipped: ${name}`);
 console.log(`${total.passed} passed, ${total.failed} failed`);
 process.exit(total.failed ? 1 : 0);

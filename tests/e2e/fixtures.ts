@@ -56,6 +56,30 @@ export { expect };
  */
 export async function openEasel(page: Page, url = '/', timeout = 60_000): Promise<void> {
   await page.goto(url);
-  await page.waitForFunction(() => (window as any).easel?.ready !== undefined, undefined, { timeout });
-  await page.evaluate(() => (window as any).easel.ready);
+  await readyOn(page, 'easel', timeout);
+}
+
+/** Opens the labs page at `url` and waits for window.easelLabs.ready. */
+export async function openLabs(page: Page, url = '/labs.html', timeout = 60_000): Promise<void> {
+  await page.goto(url);
+  await readyOn(page, 'easelLabs', timeout);
+}
+
+/**
+ * Waits for window[name].ready to settle. A page that registers the site's service
+ * worker reloads itself once to be isolated (web/src/isolation.ts): the first
+ * document's `ready` never settles, so a wait begun there ends with the reload and
+ * is begun again on the next document.
+ */
+async function readyOn(page: Page, name: 'easel' | 'easelLabs', timeout: number): Promise<void> {
+  for (let documents = 1; ; documents++) {
+    try {
+      await page.waitForFunction((n) => (window as any)[n]?.ready !== undefined, name, { timeout });
+      await page.evaluate((n) => (window as any)[n].ready, name);
+      return;
+    } catch (error) {
+      if (documents > 1 || !/context was destroyed|navigat/i.test(String(error))) throw error;
+      await page.waitForLoadState('load');
+    }
+  }
 }

@@ -10,7 +10,7 @@
 //   that stands.
 import { spawn } from 'node:child_process';
 
-import { test, expect, openEasel } from './fixtures';
+import { test, expect, openEasel, openLabs } from './fixtures';
 import { SECRET, startOtherOrigin, type OtherOrigin } from './other-origin';
 
 const WAYS = [
@@ -126,8 +126,18 @@ for (const way of WAYS) {
   test.describe(way.name, () => {
     test.use({ serviceWorkers: way.serviceWorkers });
 
-    test('refuses a third-party script and an inline one', async ({ page, devURL, staticURL }) => {
+    test('isolated as the way allows, and refuses a third-party script and an inline one', async ({ page, devURL, staticURL }) => {
+      let loads = 0;
+      page.on('load', () => loads++);
       await openEasel(page, at(way, { devURL, staticURL }));
+      // Isolated where the way gives shared memory; the service worker's way takes
+      // exactly one reload to get there.
+      expect(await page.evaluate(() => self.crossOriginIsolated)).toBe(way.path === 'shared');
+      expect(loads).toBe(way.serviceWorkers === 'allow' ? 2 : 1);
+      // The built site allows no WebSocket; the dev server's policy does, for hot reload.
+      const meta = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
+      expect(meta).toMatch(/connect-src 'self' blob:(;|$| ws:)/);
+      expect(meta!.includes('ws:')).toBe(way.server === 'dev');
       const outcome = await page.evaluate(
         () =>
           new Promise<string>((resolve) => {
@@ -152,6 +162,7 @@ for (const way of WAYS) {
       await page.evaluate(() => (window as any).easel.load('cube'));
       const alpha = await page.evaluate(async () => (await (window as any).easel.pixels()).rgba[3]);
       expect(alpha).toBe(255);
+      await page.waitForFunction(() => (window as any).easel.stats().presentedFrames > 0);
     });
 
     test("a student stage reaches no other origin, and is told it is the site's policy", async ({ page, devURL, staticURL, pageErrors }) => {
@@ -185,9 +196,7 @@ for (const way of WAYS) {
     });
 
     test("the lab checks' thread is confined the same way", async ({ page, devURL, staticURL }) => {
-      await page.goto(at(way, { devURL, staticURL }, '/labs.html'));
-      await page.waitForFunction(() => (window as any).easelLabs?.ready !== undefined);
-      await page.evaluate(() => (window as any).easelLabs.ready);
+      await openLabs(page, at(way, { devURL, staticURL }, '/labs.html'));
       const report: any = await page.evaluate((s) => (window as any).easelLabs.grade(6, s), callingOut(other.url));
       expect(report.passed).toBe(0);
       const text = JSON.stringify(report);

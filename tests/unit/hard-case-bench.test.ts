@@ -35,8 +35,10 @@ describe('the hard cases for the benchmark', () => {
 
   it('judges a renderer on what the page measures', () => {
     const fan = PAGE_CASES.find((c) => c.name === '1 fan 1000')!;
-    const exact = { coverage: 0, maxDiff: 0, meanDiff: 0, psnr: Infinity, depthOrder: 0, covered: 2343, pixels: 4096 };
+    const exact = { coverage: 0, maxDiff: 0, meanDiff: 0, psnr: Infinity, depthOrder: 0, covered: 2343, pixels: 4096, maxCount: 1 };
     expect(fan.holds(exact)).toBe(true);
+    // A renderer that counts no overdraw has not shown each pixel drawn once: not measured.
+    expect(fan.holds({ ...exact, maxCount: undefined })).toBeNull();
     expect(fan.holds({ ...exact, maxCount: 2 })).toBe(false); // a double hit on a shared edge
     expect(fan.holds({ ...exact, coverage: 1 / 4096 })).toBe(false); // a crack
     const coplanar = PAGE_CASES.find((c) => c.name === '7 coplanar, ortho, tilted')!;
