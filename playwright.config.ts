@@ -40,7 +40,7 @@ export default defineConfig({
     trace: 'retain-on-failure',
     // The static server's page would install the site's service worker and be
     // isolated after one reload; tests of the fallback path need it not to.
-    // tests/e2e/hosting.spec.ts allows it.
+    // tests/e2e/security.spec.ts allows it for the way that needs it.
     serviceWorkers: 'block',
   },
   webServer: [

@@ -40,9 +40,11 @@ build/mt/%.o: src/%.cpp Makefile | $(INC)/glm
 	@mkdir -p $(dir $@)
 	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -pthread -MMD -MP -c $< -o $@
 
+# -g1: line tables only, all a sanitizer report needs to name a file and line; full
+# -g doubles the build for nothing the check uses.
 build/native/%.o: src/%.cpp Makefile | $(INC)/glm
 	@mkdir -p $(dir $@)
-	$(CXX) $(CXXFLAGS_COMMON) -O1 -g -fsanitize=address,undefined -MMD -MP -c $< -o $@
+	$(CXX) $(CXXFLAGS_COMMON) -O1 -g1 -fsanitize=address,undefined -MMD -MP -c $< -o $@
 
 $(OUT)/easel.mjs: $(OBJ_ST)
 	@mkdir -p $(OUT)
@@ -61,7 +63,7 @@ build/native/libeasel.a: $(OBJ_NV)
 # (tools/check.cpp), linked with the sanitized library; any sanitizer report fails it.
 check: build/native/check
 build/native/check: tools/check.cpp build/native/libeasel.a Makefile
-	$(CXX) $(CXXFLAGS_COMMON) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all $< build/native/libeasel.a -o $@
+	$(CXX) $(CXXFLAGS_COMMON) -O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=all $< build/native/libeasel.a -o $@
 .PHONY: check
 
 clean:

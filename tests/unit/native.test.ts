@@ -16,7 +16,7 @@ const binary = path.join(root, 'wasm/build/native/check');
 const hasCompiler = spawnSync('g++', ['--version']).status === 0;
 if (!hasCompiler) console.warn('native.test.ts: skipped, g++ is not installed (the native check needs it)');
 
-// The first build compiles the whole core with sanitizers (60-90 s on 2 cores),
+// The first build compiles the whole core with sanitizers (about 1 min on 2 cores),
 // after waiting for anyone else's build holding the lock; the run takes under a minute.
 const kTimeoutMs = 15 * 60_000;
 
