@@ -4,7 +4,12 @@
 //
 //   npm run grade -- --lab 1 alice.json             one submission: summary and JSON
 //   npm run grade -- --lab 1 submissions/           a folder: a line per student, then a CSV
-//       [--out grades] [--workers 2]
+//       [--out grades] [--workers 2] [--json]
+//
+// --json prints the JSON alone on standard output (a folder's progress lines go to
+// standard error). The exit code is for scripts: 0 when every submission passes
+// every check, 1 when any fails one, 2 on a usage error, 3 when grading itself could
+// not run (no browser, no page): a teacher's script never takes that for a grade.
 //
 // A submission is a code file exported from the panel or a single stage's .js.
 // The built labs page (dist/, `npm run build`) is served statically and driven in
@@ -21,6 +26,7 @@ import { chromium } from '@playwright/test';
 import { csv, line, summary, writeReport } from './grade-report.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const EXIT = { allPass: 0, someFail: 1, usage: 2, broken: 3 };
 const PAGE_TIMEOUT_MS = 180_000; // far beyond any lab's checks, runaways included
 const CHROMIUM = {
   executablePath: '/usr/bin/chromium',
@@ -33,19 +39,22 @@ function shown(file) {
   return relative.startsWith('..') ? file : relative;
 }
 
+/** A mistake in the command itself: said with the usage line, exit code 2. */
+class UsageError extends Error {}
+
 function usage(message) {
-  console.error(`grade: ${message}\nusage: npm run grade -- --lab <n> <submission file or folder> [--out <dir>] [--workers <n>]`);
-  process.exit(2);
+  throw new UsageError(message);
 }
 
 function parseArgs(argv) {
-  const options = { out: 'grades', workers: 2 };
+  const options = { out: 'grades', workers: 2, json: false };
   const rest = [];
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '--lab') options.lab = Number(argv[++i]);
     else if (a === '--out') options.out = argv[++i];
     else if (a === '--workers') options.workers = Number(argv[++i]);
+    else if (a === '--json') options.json = true;
     else if (a.startsWith('--')) usage(`unknown option ${a}`);
     else rest.push(a);
   }
@@ -74,7 +83,7 @@ function freePort() {
 }
 
 async function serve() {
-  if (!fs.existsSync(path.join(root, 'dist/labs.html'))) usage('no dist/labs.html: run `npm run build` first');
+  if (!fs.existsSync(path.join(root, 'dist/labs.html'))) throw new Error('no dist/labs.html: run `npm run build` first');
   const port = await freePort();
   const server = spawn(process.execPath, ['scripts/serve-static.mjs', '--dir', 'dist', '--port', String(port)], { cwd: root, stdio: 'ignore' });
   const url = `http://127.0.0.1:${port}/labs.html`;
@@ -116,12 +125,16 @@ async function gradeOn(page, lab, text) {
 
 async function main() {
   const options = parseArgs(process.argv.slice(2));
+  // With --json, standard output carries the JSON alone.
+  const progress = options.json ? (text) => console.error(text) : (text) => console.log(text);
   const { folder, files } = submissions(options.target);
   const { server, url } = await serve();
   const browser = await chromium.launch(CHROMIUM);
   try {
     const first = await openPage(browser, url);
-    const checks = await first.evaluate((lab) => window.easelLabs.checks(lab), options.lab).catch((e) => usage(e.message.split('\n')[0]));
+    const labs = await first.evaluate(() => window.easelLabs.labs());
+    if (!labs.some((l) => l.number === options.lab)) usage(`there is no lab ${options.lab}; the labs are ${labs.map((l) => l.number).join(', ')}`);
+    const checks = await first.evaluate((lab) => window.easelLabs.checks(lab), options.lab);
     const queue = files.map((file, index) => ({ file, index }));
     const rows = new Array(files.length);
     const worker = async (page) => {
@@ -137,30 +150,39 @@ async function main() {
         }
         const written = writeReport(report, path.resolve(options.out), name);
         rows[job.index] = { name, report: written.report, file: written.file };
-        if (folder) console.log(line(report, name));
+        if (folder) progress(line(report, name));
       }
       await page.close().catch(() => {});
     };
     const pages = [first, ...(await Promise.all(Array.from({ length: Math.min(options.workers, files.length) - 1 }, () => openPage(browser, url))))];
     await Promise.all(pages.map(worker));
 
-    if (!folder) {
-      const { name, report, file } = rows[0];
-      console.log(summary(report, name));
-      console.log(JSON.stringify(report, null, 2));
-      console.log(`grade: wrote ${shown(file)}`);
-    } else {
+    if (folder) {
       const table = path.join(path.resolve(options.out), `lab-${String(options.lab).padStart(2, '0')}.csv`);
       fs.writeFileSync(table, csv(rows, checks.map((c) => c.id)));
-      console.log(`grade: ${rows.length} submissions; wrote ${shown(table)} and a JSON report per submission beside it`);
+      if (options.json) console.log(JSON.stringify({ lab: options.lab, submissions: rows.map((r) => ({ submission: r.name, ...r.report })) }, null, 2));
+      progress(`grade: ${rows.length} submissions; wrote ${shown(table)} and a JSON report per submission beside it`);
+    } else {
+      const { name, report, file } = rows[0];
+      if (!options.json) console.log(summary(report, name));
+      console.log(JSON.stringify(report, null, 2));
+      progress(`grade: wrote ${shown(file)}`);
     }
+    return rows.every((r) => r.report.passed === r.report.total) ? EXIT.allPass : EXIT.someFail;
   } finally {
     await browser.close();
     server.kill();
   }
 }
 
-main().catch((error) => {
-  console.error(`grade: ${error.message ?? error}`);
-  process.exit(1);
-});
+main().then(
+  (code) => process.exit(code),
+  (error) => {
+    if (error instanceof UsageError) {
+      console.error(`grade: ${error.message}\nusage: npm run grade -- --lab <n> <submission file or folder> [--out <dir>] [--workers <n>] [--json]`);
+      process.exit(EXIT.usage);
+    }
+    console.error(`grade: ${error.message ?? error}`);
+    process.exit(EXIT.broken);
+  },
+);

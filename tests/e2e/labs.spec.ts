@@ -195,35 +195,57 @@ test("lab 5: dragging the picture turns the camera by the student's orbit(), and
   expect(pageErrors).toEqual([]);
 });
 
-test('the grader grades a folder: solution, seeded bugs, a hang, a throw, a syntax error', async () => {
-  test.setTimeout(240_000);
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'easel-grade-'));
-  const submissions = path.join(dir, 'in');
-  fs.mkdirSync(submissions);
-  fs.writeFileSync(path.join(submissions, 'solution.js'), solution(1));
-  const bugs = await seededBugs(1);
-  for (const bug of bugs.slice(0, 2)) fs.writeFileSync(path.join(submissions, `${bug.name}.js`), bug.source);
-  // The panel's export format, as a student downloads it.
-  const exported = { format: 'easel-code', version: 1, lab: '01-transformations', savedAt: new Date().toISOString(), stages: { object: solution(1) } };
-  fs.writeFileSync(path.join(submissions, 'exported.json'), JSON.stringify(exported));
-  for (const name of ['hangs.js', 'throws.js', 'syntax-error.js']) fs.writeFileSync(path.join(submissions, name), broken(name));
+/** The grader run on `args`, as a teacher's script runs it. */
+const grade = (args: string[]) =>
+  spawnSync(process.execPath, ['scripts/grade.mjs', ...args], { cwd: root, encoding: 'utf8', timeout: 230_000 });
 
-  const out = path.join(dir, 'out');
-  const run = spawnSync(process.execPath, ['scripts/grade.mjs', '--lab', '1', submissions, '--out', out, '--workers', '2'], { cwd: root, encoding: 'utf8', timeout: 230_000 });
-  expect(run.status, run.stderr).toBe(0);
+/** A new folder of submissions: file name → text. */
+function folderOf(files: Record<string, string>): string {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'easel-grade-'));
+  for (const [name, text] of Object.entries(files)) fs.writeFileSync(path.join(dir, name), text);
+  return dir;
+}
+
+const LAB1_CHECKS = ['scale', 'rotate-x', 'rotate-y', 'rotate-z', 'translate', 'rotation-order', 'composition', 'animation', 'picture'];
+
+test('the grader grades a folder: solutions, seeded bugs, a hang, a throw, a syntax error; its exit code says whether all passed', async () => {
+  test.setTimeout(240_000);
+  // Passing submissions only, one of them in the panel's export format as a student
+  // downloads it: exit code 0, and with --json the JSON alone on standard output.
+  const exported = { format: 'easel-code', version: 1, lab: '01-transformations', savedAt: new Date().toISOString(), stages: { object: solution(1) } };
+  const passing = folderOf({ 'solution.js': solution(1), 'exported.json': JSON.stringify(exported) });
+  const pass = grade(['--lab', '1', passing, '--out', path.join(passing, 'out'), '--workers', '2', '--json']);
+  expect(pass.status, pass.stderr).toBe(0);
+  const all = JSON.parse(pass.stdout);
+  expect(all.lab).toBe(1);
+  expect(all.submissions.map((r: { submission: string; passed: number; total: number }) => `${r.submission} ${r.passed}/${r.total}`)).toEqual(['exported.json 9/9', 'solution.js 9/9']);
+  expect(pass.stderr).toContain('solution.js: 9/9  all pass');
+
+  // Failing ones: exit code 1, a line each with the checks failed, a CSV and a JSON each.
+  const bugs = (await seededBugs(1)).slice(0, 2);
+  const failing = folderOf({
+    ...Object.fromEntries(bugs.map((bug) => [`${bug.name}.js`, bug.source])),
+    ...Object.fromEntries(['hangs-on-load.js', 'throws.js', 'syntax-error.js'].map((name) => [name, broken(name)])),
+  });
+  const out = path.join(failing, 'out');
+  const run = grade(['--lab', '1', failing, '--out', out, '--workers', '2']);
+  expect(run.status, run.stderr).toBe(1);
   const lines = run.stdout.trim().split('\n');
-  expect(lines).toContain('solution.js: 9/9  all pass');
-  expect(lines).toContain('exported.json: 9/9  all pass');
-  for (const bug of bugs.slice(0, 2)) expect(lines.find((l) => l.startsWith(`${bug.name}.js:`))).toContain(bug.caughtBy);
-  expect(lines).toContain(`hangs.js: 0/9  failed: ${['scale', 'rotate-x', 'rotate-y', 'rotate-z', 'translate', 'rotation-order', 'composition', 'animation', 'picture'].join(', ')}`);
+  for (const bug of bugs) expect(lines.find((l) => l.startsWith(`${bug.name}.js:`))).toContain(bug.caughtBy);
+  expect(lines).toContain(`hangs-on-load.js: 0/9  failed: ${LAB1_CHECKS.join(', ')}`);
   expect(lines.find((l) => l.startsWith('throws.js:'))).toMatch(/^throws\.js: 0\/9/);
   expect(lines.find((l) => l.startsWith('syntax-error.js:'))).toMatch(/^syntax-error\.js: 0\/9/);
 
   const csv = fs.readFileSync(path.join(out, 'lab-01.csv'), 'utf8').trim().split('\n');
-  expect(csv[0]).toBe('submission,score,passed,total,scale,rotate-x,rotate-y,rotate-z,translate,rotation-order,composition,animation,picture,reason');
-  expect(csv).toHaveLength(1 + 7);
-  const hang = JSON.parse(fs.readFileSync(path.join(out, 'hangs.json'), 'utf8'));
+  expect(csv[0]).toBe(`submission,score,passed,total,${LAB1_CHECKS.join(',')},reason`);
+  expect(csv).toHaveLength(1 + 5);
+  const hang = JSON.parse(fs.readFileSync(path.join(out, 'hangs-on-load.json'), 'utf8'));
   expect(hang.checks[0].detail).toMatch(/ran for \d+ ms without finishing/);
   const syntax = JSON.parse(fs.readFileSync(path.join(out, 'syntax-error.json'), 'utf8'));
   expect(syntax.checks[0].detail).toMatch(/line 3/);
+
+  // A lab that does not exist is a mistake in the command: exit code 2, saying so.
+  const unknown = grade(['--lab', '99', path.join(passing, 'solution.js'), '--out', out]);
+  expect(unknown.status, unknown.stderr).toBe(2);
+  expect(unknown.stderr).toMatch(/^grade: there is no lab 99; the labs are 1, 2, .*, 14\nusage: npm run grade/);
 });

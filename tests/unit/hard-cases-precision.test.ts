@@ -82,7 +82,6 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
 // ---- 8: far from the origin --------------------------------------------------
 
 describe('8. an object 10^6 units from the origin, the camera beside it', () => {
-  let far8 = { error: Infinity };
   const camera = (dz: number) => ({ eye: [1e6 + 2, 1e6 + 1.5, 2.5 + dz], target: [1e6, 1e6, 0], near: 0.5, far: 20 });
   /** Pipeline and reference screen positions of the list's vertices, for camera height dz. */
   function positions(dz: number) {
@@ -93,29 +92,36 @@ describe('8. an object 10^6 units from the origin, the camera beside it', () => 
     return { mine: Array.from(ref, (_, i) => xy[i] / 256), ref: Array.from(ref) };
   }
 
-  it('keeps vertex positions stable to the pixel under tiny camera moves', () => {
+  /** A sphere at (10^6, 10^6, 0) seen over 12 camera steps of ~2e-3 pixel each: the
+   * worst frame-to-frame jump of a vertex beyond the reference's own motion, the
+   * worst distance of a vertex from the reference's, and the reference's largest step. */
+  function cameraSteps() {
     core.loadShape('sphere', 16);
     core.setWorldTransform(0, { translate: [1e6, 1e6, 0] });
     drawScene({ width: 200, height: 150, cull: true, camera: camera(0) });
-    let worstJump = 0, worstError = 0, refMotion = 0;
+    let jump = 0, off = 0, referenceStep = 0;
     let last = positions(0);
     for (let k = 1; k <= 12; k++) {
-      const next = positions(k * 2e-5); // each step moves the picture by ~2e-3 pixel
+      const next = positions(k * 2e-5);
       for (let i = 0; i < next.ref.length; i++) {
         if (Number.isNaN(next.ref[i]) || Number.isNaN(last.ref[i])) continue;
-        worstJump = Math.max(worstJump, Math.abs(next.mine[i] - last.mine[i] - (next.ref[i] - last.ref[i])));
-        worstError = Math.max(worstError, Math.abs(next.mine[i] - next.ref[i]));
-        refMotion = Math.max(refMotion, Math.abs(next.ref[i] - last.ref[i]));
+        jump = Math.max(jump, Math.abs(next.mine[i] - last.mine[i] - (next.ref[i] - last.ref[i])));
+        off = Math.max(off, Math.abs(next.mine[i] - next.ref[i]));
+        referenceStep = Math.max(referenceStep, Math.abs(next.ref[i] - last.ref[i]));
       }
       last = next;
     }
-    far8 = { error: worstError };
-    expect(refMotion).toBeLessThan(0.02); // the reference moves smoothly
+    return { jump, off, referenceStep };
+  }
+
+  it('keeps vertex positions stable to the pixel under tiny camera moves', () => {
+    const { jump, off, referenceStep } = cameraSteps();
+    expect(referenceStep).toBeLessThan(0.02); // the reference moves smoothly
     // The positions come from the view stage, which both variants share.
     drawScene({ width: 200, height: 150, cull: true, camera: camera(0) });
-    const positionFigures = { jumpPx: Number(worstJump.toFixed(2)), offPx: Number(worstError.toFixed(2)), referenceStepPx: Number(refMotion.toFixed(4)) };
+    const positionFigures = { jumpPx: Number(jump.toFixed(2)), offPx: Number(off.toFixed(2)), referenceStepPx: Number(referenceStep.toFixed(4)) };
     eachRaster('8 at 10^6', 'no jump of a pixel between frames under tiny camera moves',
-               measure, (m) => ({ ...errorFigures(m.error), ...positionFigures }), () => expect(worstJump).toBeLessThan(1));
+               measure, (m) => ({ ...errorFigures(m.error), ...positionFigures }), () => expect(jump).toBeLessThan(1));
   });
 
   // Finding: the world stage leaves world positions in float, and at 10^6 a float's
@@ -123,7 +129,7 @@ describe('8. an object 10^6 units from the origin, the camera beside it', () => 
   // from where the reference, in double, puts it. It sits there steadily: the view
   // stage turns R (p - eye), which keeps every frame's rounding the same.
   it.fails('vertex positions within a pixel of the reference (known finding)', () => {
-    expect(far8.error).toBeLessThan(1);
+    expect(cameraSteps().off).toBeLessThan(1);
   });
 });
 
