@@ -4,8 +4,12 @@
 //                 the check that must catch it:
 //                   export const caughtBy = 'rotate-y';
 //                   export const changes = [[`passage of solution.js`, `what it becomes`]];
-// A bug is a change to the solution rather than a second copy of it, so each
-// wrong submission differs from the right one by exactly the bug.
+//   right-*.js    another correct answer, written otherwise (another loop order, the
+//                 other textbook form of an algorithm), which every check must pass:
+//                   export const differs = 'how it is written otherwise';
+//                   export const changes = [...];
+// A bug or another answer is a change to the solution rather than a second copy of
+// it, so each differs from the solution by exactly what it is about.
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -24,19 +28,35 @@ export function solution(lab: number): string {
 
 /** Every seeded bug of a lab, applied to its solution. */
 export async function seededBugs(lab: number): Promise<SeededBug[]> {
+  return (await variants(lab, 'wrong')).map(({ name, exports, source }) => ({ name, caughtBy: exports.caughtBy as string, source }));
+}
+
+/** Every other correct answer of a lab, applied to its solution. */
+export async function otherSolutions(lab: number): Promise<OtherSolution[]> {
+  return (await variants(lab, 'right')).map(({ name, exports, source }) => ({ name, differs: exports.differs as string, source }));
+}
+
+export interface OtherSolution {
+  name: string;
+  differs: string;
+  source: string;
+}
+
+/** The lab's `<kind>-*.js` files, each applied to its solution. */
+async function variants(lab: number, kind: 'wrong' | 'right') {
   const dir = path.join(labsDir, pad(lab));
   const right = solution(lab);
-  const files = fs.readdirSync(dir).filter((f) => /^wrong-.*\.js$/.test(f)).sort();
+  const files = fs.readdirSync(dir).filter((f) => f.startsWith(`${kind}-`) && f.endsWith('.js')).sort();
   return Promise.all(
     files.map(async (file) => {
-      const { caughtBy, changes } = (await import(path.join(dir, file))) as { caughtBy: string; changes: [string, string][] };
+      const exports = (await import(path.join(dir, file))) as { changes: [string, string][] } & Record<string, unknown>;
       let source = right;
-      for (const [from, to] of changes) {
+      for (const [from, to] of exports.changes) {
         const at = source.indexOf(from);
         if (at < 0 || source.indexOf(from, at + 1) >= 0) throw new Error(`${file}: each passage to change must occur exactly once in solution.js`);
         source = source.slice(0, at) + to + source.slice(at + from.length);
       }
-      return { name: file.replace(/\.js$/, ''), caughtBy, source };
+      return { name: file.replace(/\.js$/, ''), exports, source };
     }),
   );
 }

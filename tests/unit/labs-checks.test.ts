@@ -1,7 +1,9 @@
 // The graders tested like code, in Node on the real module: for every lab with
-// material in tests/labs/, its solution passes every check, and each seeded bug
-// fails the check named for it. The grader's power is the share of seeded bugs
-// caught. The same checks, run twice, give the same numbers (seeded inputs).
+// material in tests/labs/, its solution and every other correct answer written
+// otherwise pass every check, and each seeded bug fails the check named for it in
+// that check's comparison (a stage that throws or breaks the frame there is a crash,
+// not a catch). The grader's power is the share of seeded bugs caught. The same
+// checks, run twice, give the same numbers (seeded inputs).
 import { beforeAll, describe, expect, it } from 'vitest';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -10,7 +12,7 @@ import { runChecks, type CheckResult } from '../../web/src/engine/lab-check';
 import { LabRunner } from '../../web/src/engine/lab-runner';
 import type { ModuleLoader } from '../../web/src/engine/student-code';
 import { LAB_CHECKS } from '../../web/src/labs/checks';
-import { seededBugs, solution, testedLabs } from '../labs/submissions';
+import { labsDir, otherSolutions, seededBugs, solution, testedLabs } from '../labs/submissions';
 import { modelBytes } from './model-files';
 import { loadModule, root } from './module';
 
@@ -42,6 +44,18 @@ async function check(lab: number, source: string): Promise<CheckResult[]> {
 
 const failing = (results: CheckResult[]) => results.filter((r) => !r.pass).map((r) => r.id);
 
+/**
+ * How a check failed a seeded bug: in its own comparison; by the frame contract,
+ * which names the value the stage got wrong (a depth outside 0..1, a 1/w of 0 from
+ * behind the eye), as the lab's instructions require of it; or by a crash (the stage
+ * threw, or did not finish), which proves nothing about the check.
+ */
+function caughtHow(r: CheckResult): 'comparison' | 'contract' | 'crash' | 'missed' {
+  if (r.pass) return 'missed';
+  if (!r.compared.startsWith('nothing')) return 'comparison';
+  return /stage broke the frame: after the \w+ stage: \w+\[\d+\]/.test(r.detail) ? 'contract' : 'crash';
+}
+
 for (const lab of testedLabs()) {
   describe(`lab ${lab}`, () => {
     it('passes the solution on every check, the same way twice', async () => {
@@ -54,21 +68,30 @@ for (const lab of testedLabs()) {
       expect(repeatable(await check(lab, solution(lab)))).toEqual(repeatable(results));
     });
 
-    it('catches every seeded bug with the check named for it', async () => {
+    const others = fs.readdirSync(path.join(labsDir, String(lab).padStart(2, '0'))).filter((f) => f.startsWith('right-'));
+    it.skipIf(others.length === 0)(`passes every other correct answer on every check${others.length ? '' : ' (none written yet)'}`, async () => {
+      for (const other of await otherSolutions(lab)) {
+        for (const r of await check(lab, other.source)) expect(r.pass, `${other.name} (${other.differs}), ${r.id}: ${r.detail}`).toBe(true);
+      }
+    });
+
+    it('catches every seeded bug with the check named for it, in its comparison', async () => {
       const bugs = await seededBugs(lab);
       expect(bugs.length).toBeGreaterThanOrEqual(3);
       const ids = LAB_CHECKS.get(lab)!.checks.map((c) => c.id);
-      let caught = 0;
+      const how = { comparison: 0, contract: 0, crash: 0, missed: 0 };
       for (const bug of bugs) {
         expect(ids, `${bug.name} names a check the lab has`).toContain(bug.caughtBy);
         const results = await check(lab, bug.source);
         const named = results.find((r) => r.id === bug.caughtBy)!;
+        how[caughtHow(named)]++;
         expect(named.pass, `${bug.name} should fail ${bug.caughtBy}; failing: ${failing(results).join(', ') || 'none'}`).toBe(false);
+        expect(caughtHow(named), `${bug.name} crashed ${bug.caughtBy}, which is no catch: ${named.detail}`).not.toBe('crash');
         expect(named.compared.length).toBeGreaterThan(20);
         expect(named.detail).toMatch(/\d/); // the numbers
-        caught++;
       }
-      console.log(`lab ${lab}: the grader caught ${caught} of ${bugs.length} seeded bugs (power ${caught / bugs.length})`);
+      console.log(`lab ${lab}: ${bugs.length} seeded bugs: ${how.comparison} caught in their check's comparison, ` +
+                  `${how.contract} by the frame contract (the value named), ${how.crash} only by a crash, ${how.missed} missed`);
     });
   });
 }

@@ -6,7 +6,7 @@
 // (web/src/labs/hard-case-scenes.js) with the student's stage and the reference's.
 import { between, pictureFinding, seeded, show, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
 import { pictureCheck } from '../scene-checks';
-import type { LabRunner } from '../../engine/lab-runner';
+import type { Edit, LabRunner } from '../../engine/lab-runner';
 import type { LabScene, Vec3 } from '../../engine/lab-scene';
 import type { SetOptions } from '../../engine/protocol';
 import { loadHardCase, worstCase } from '../hard-case-checks';
@@ -51,20 +51,78 @@ interface Case {
 const soup = (points: number[][]) => ({ points, indices: points.map((_, i) => i) });
 const nearPlaneCases = (): Case[] => Object.entries(NEAR_PLANE).map(([name, points]) => ({ name, scene: viewScene(soup(points)) }));
 
-/** Each case drawn whole after the student's screen stage and after the reference's. */
-function casePictures(id: string, title: string, what: string, cases: () => Case[], options: SetOptions): Check {
+/**
+ * Each case drawn whole after the student's screen stage and after the reference's.
+ * `edit`, when given, changes the draw list both hand on before they are drawn.
+ */
+function casePictures(id: string, title: string, what: string, cases: () => Case[], options: SetOptions, edit?: Edit): Check {
   return {
     id,
     title,
     run(runner): Finding {
       const results = cases().map(({ name, scene: s }) => {
         loadHardCase(runner, s, options);
-        const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
+        const yours = runner.run(true, 'raster', edit), reference = runner.run(false, 'raster', edit);
         return { name, finding: pictureFinding(name, s.width, s.height, yours.pixels, reference.pixels, ALLOWED) };
       });
       return worstCase(`your picture of each of ${results.length} ${what} against the reference's (the pictures: the case that differs most)`, results);
     },
   };
+}
+
+/**
+ * Draws each cut polygon as one fan from its top corner (the least y, then the
+ * least x, on the snapped screen), so that a wireframe shows the polygon's outline
+ * and the same inner edges whichever triangulation the stage chose: any walk that
+ * starts at another corner makes the same polygon, and passes. The triangles of one
+ * list triangle are a convex polygon's triangulation when their n distinct corners
+ * make n - 2 of them; any other group is drawn as it was handed on.
+ */
+const ONE_FAN_EACH: Edit = {
+  after: 'screen',
+  edit(frame) {
+    const { drawTris, drawIds, screenXY } = frame;
+    const groups = new Map<number, number[][]>();
+    for (let k = 0; k < drawIds.length; k++) {
+      const triangle = [drawTris[3 * k], drawTris[3 * k + 1], drawTris[3 * k + 2]];
+      const group = groups.get(drawIds[k]);
+      if (group) group.push(triangle);
+      else groups.set(drawIds[k], [triangle]);
+    }
+    const tris: number[] = [], ids: number[] = [];
+    for (const [id, triangles] of groups) {
+      for (const triangle of fanOf(triangles, screenXY) ?? triangles) {
+        tris.push(...triangle);
+        ids.push(id);
+      }
+    }
+    frame.setDrawCount(ids.length);
+    frame.drawTris.set(tris);
+    frame.drawIds.set(ids);
+  },
+};
+
+/** The fan from the top corner of the convex polygon `triangles` cover, in their winding; null when they are not one. */
+function fanOf(triangles: number[][], xy: Int32Array): number[][] | null {
+  const corners: number[] = [];
+  const seen = new Set<string>();
+  for (const v of triangles.flat()) {
+    const at = `${xy[2 * v]},${xy[2 * v + 1]}`;
+    if (!seen.has(at)) corners.push(v);
+    seen.add(at);
+  }
+  if (corners.length - 2 !== triangles.length) return null;
+  const x = (v: number) => xy[2 * v], y = (v: number) => xy[2 * v + 1];
+  const cx = corners.reduce((sum, v) => sum + x(v), 0) / corners.length;
+  const cy = corners.reduce((sum, v) => sum + y(v), 0) / corners.length;
+  corners.sort((a, b) => Math.atan2(y(a) - cy, x(a) - cx) - Math.atan2(y(b) - cy, x(b) - cx));
+  // Round in the winding of the stage's own first triangle.
+  const area = (a: number, b: number, c: number) => (x(b) - x(a)) * (y(c) - y(a)) - (y(b) - y(a)) * (x(c) - x(a));
+  const [a, b, c] = triangles[0];
+  if (Math.sign(area(corners[0], corners[1], corners[2])) !== Math.sign(area(a, b, c))) corners.reverse();
+  const top = corners.reduce((best, v, i) => (y(v) < y(corners[best]) || (y(v) === y(corners[best]) && x(v) < x(corners[best])) ? i : best), 0);
+  const ring = [...corners.slice(top), ...corners.slice(0, top)];
+  return ring.slice(1, -1).map((v, i) => [ring[0], v, ring[i + 2]]);
 }
 
 /** A floor of quads from beside the eye to far ahead and behind it: the near plane cuts every line that runs past the eye. */
@@ -140,7 +198,9 @@ export const lab: LabChecks = {
   stages: ['screen'],
   checks: [
     casePictures('near-plane', 'Cut at the near plane, not dropped', 'near-plane hard cases (one triangle each, seen from the origin)', nearPlaneCases, FLAT),
-    casePictures('behind-the-eye', 'Nothing from behind the eye', 'near-plane hard cases and a floor under the eye, in wireframe', () => [...nearPlaneCases(), floorCase()], WIRE),
+    casePictures('behind-the-eye', 'Nothing from behind the eye',
+      'near-plane hard cases and a floor under the eye, in wireframe, each cut polygon drawn as one fan from its top corner (so that its outline counts, not how you triangulated it)',
+      () => [...nearPlaneCases(), floorCase()], WIRE, ONE_FAN_EACH),
     { id: 'attributes', title: 'Colours on the cut', run: attributes },
     { id: 'outcodes', title: 'Outcodes: whole triangles rejected', run: outcodes },
     casePictures('guard-band', 'Far off screen: the guard band', 'triangles with corners up to 10^7 pixels off screen', () => Object.entries(FAR_OFF_SCREEN).map(([name, s]) => ({ name, scene: s })), FLAT),
