@@ -93,10 +93,12 @@ const canvasHash = (page: Page) =>
   });
 
 test('a stage that never returns fails its checks, and the lab page goes on', async ({ page, staticURL }) => {
-  await openLab(page, staticURL, LABS[0].key);
+  // Lab 8: a spinning teapot, and four checks, each stopped after a frame's time.
+  const lab = LABS[7];
+  await openLab(page, staticURL, lab.key);
   // The live picture's watchdog stops it in the render thread, the checker's in the check thread.
-  await runAndCheck(page, 'object', broken('hangs.js'));
-  await expect(page.locator('.lab-check.fail')).toHaveCount(LABS[0].checks);
+  await runAndCheck(page, lab.stage, broken('hangs.js'));
+  await expect(page.locator('.lab-check.fail')).toHaveCount(lab.checks);
   await expect(page.locator('.lab-check-detail').first()).toContainText('without finishing');
   // The render thread was started again with the lab's scene, which still moves.
   await expect(page.locator('#code-banner')).toBeVisible();
