@@ -1,9 +1,12 @@
-// The graders tested like code, in Node on the real module: for every lab with
-// material in tests/labs/, its solution and every other correct answer written
-// otherwise pass every check, and each seeded bug fails the check named for it in
-// that check's comparison (a stage that throws or breaks the frame there is a crash,
-// not a catch). The grader's power is the share of seeded bugs caught. The same
-// checks, run twice, give the same numbers (seeded inputs).
+// The graders tested like code, in Node on the real module, for every lab with
+// material in tests/labs/:
+// - its starter, run unchanged, fails (lab 13's on its frame time only, some 12
+//   times the reference's against 2.5 allowed);
+// - its solution, and every other correct answer written otherwise, pass every
+//   check, and the same checks run twice give the same numbers (seeded inputs);
+// - each seeded bug fails the check named for it, in that check's comparison or by
+//   the frame contract naming the wrong value; a stage that throws or does not
+//   finish there is a crash, and no catch.
 import { beforeAll, describe, expect, it } from 'vitest';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -44,6 +47,12 @@ async function check(lab: number, source: string): Promise<CheckResult[]> {
 
 const failing = (results: CheckResult[]) => results.filter((r) => !r.pass).map((r) => r.id);
 
+/** The starter code a student is given for the lab, as the page gives it. */
+function starter(lab: number): string {
+  const dir = fs.readdirSync(path.join(root, 'web/src/labs')).find((d) => d.startsWith(`${String(lab).padStart(2, '0')}-`))!;
+  return fs.readFileSync(path.join(root, 'web/src/labs', dir, 'starter.js'), 'utf8');
+}
+
 /**
  * How a check failed a seeded bug: in its own comparison; by the frame contract,
  * which names the value the stage got wrong (a depth outside 0..1, a 1/w of 0 from
@@ -58,6 +67,13 @@ function caughtHow(r: CheckResult): 'comparison' | 'contract' | 'crash' | 'misse
 
 for (const lab of testedLabs()) {
   describe(`lab ${lab}`, () => {
+    it('fails its starter, run unchanged: the lab is not done before the student does it', async () => {
+      const results = await check(lab, starter(lab));
+      const failed = failing(results);
+      console.log(`lab ${lab}: the starter fails ${failed.length} of ${results.length} checks (${failed.join(', ')})`);
+      expect(failed.length).toBeGreaterThan(0);
+    });
+
     it('passes the solution on every check, the same way twice', async () => {
       const results = await check(lab, solution(lab));
       for (const r of results) expect(r.pass, `${r.id}: ${r.detail}`).toBe(true);
