@@ -35,7 +35,7 @@ export function summary(report, name) {
   for (const note of report.notes ?? []) lines.push(`  note: ${note}`);
   for (const c of report.checks ?? []) {
     lines.push(`  ${c.pass ? 'pass' : 'FAIL'}  ${c.id.padEnd(22)} ${c.title}`);
-    if (!c.pass) lines.push(`        compared ${c.compared}`, `        ${c.detail}`);
+    if (!c.pass) lines.push(...(c.compared ? [`        compared ${c.compared}`] : []), `        ${c.detail}`);
   }
   lines.push(`  score ${report.passed}/${report.total} (${Math.round(100 * report.score)}%)`);
   return lines.join('\n');

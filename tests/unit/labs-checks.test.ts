@@ -61,7 +61,7 @@ function starter(lab: number): string {
  */
 function caughtHow(r: CheckResult): 'comparison' | 'contract' | 'crash' | 'missed' {
   if (r.pass) return 'missed';
-  if (!r.compared.startsWith('nothing')) return 'comparison';
+  if (r.compared) return 'comparison';
   return /stage broke the frame: after the \w+ stage: \w+\[\d+\]/.test(r.detail) ? 'contract' : 'crash';
 }
 
@@ -103,7 +103,7 @@ for (const lab of testedLabs()) {
         how[caughtHow(named)]++;
         expect(named.pass, `${bug.name} should fail ${bug.caughtBy}; failing: ${failing(results).join(', ') || 'none'}`).toBe(false);
         expect(caughtHow(named), `${bug.name} crashed ${bug.caughtBy}, which is no catch: ${named.detail}`).not.toBe('crash');
-        expect(named.compared.length).toBeGreaterThan(20);
+        if (caughtHow(named) === 'comparison') expect(named.compared.length).toBeGreaterThan(20);
         expect(named.detail).toMatch(/\d/); // the numbers
       }
       console.log(`lab ${lab}: ${bugs.length} seeded bugs: ${how.comparison} caught in their check's comparison, ` +

@@ -43,4 +43,17 @@ describe('the grade report', () => {
     expect(JSON.parse(fs.readFileSync(file, 'utf8')).submission).toBe('dee.js');
     expect(summary(written, 'dee.js')).toContain('FAIL  picture');
   });
+
+  it('says what was compared, and only the reason where nothing could be', () => {
+    const stopped = { ...check('b', false, 'your stage ran for 2040 ms without finishing'), compared: '' };
+    expect(summary(report([check('a', false), stopped]), 'eve.js').split('\n')).toEqual([
+      'eve.js: lab 1',
+      '  FAIL  a                      A',
+      '        compared c',
+      '        d 1',
+      '  FAIL  b                      B',
+      '        your stage ran for 2040 ms without finishing',
+      '  score 0/2 (0%)',
+    ]);
+  });
 });

@@ -24,7 +24,8 @@ export interface CheckResult {
   id: string;
   title: string;
   pass: boolean;
-  /** What was compared with what. */
+  /** What was compared with what; empty when the check could compare nothing
+   * (the stage did not load, threw, broke the frame or did not finish): `detail` says why. */
   compared: string;
   /** The numbers: the worst case found, or that there was none. */
   detail: string;
@@ -156,7 +157,7 @@ export function runChecks(lab: LabChecks, runner: LabRunner, started: (id: strin
       return { id: check.id, title: check.title, ...check.run(runner) };
     } catch (error) {
       const message = error instanceof Error ? error.message : String(error);
-      return { id: check.id, title: check.title, pass: false, compared: 'nothing: your stage did not finish the check', detail: message, numbers: {} };
+      return { id: check.id, title: check.title, pass: false, compared: '', detail: message, numbers: {} };
     }
   });
 }
