@@ -109,7 +109,7 @@ async function openPage(browser, url) {
 function failedReport(lab, checks, reason) {
   return {
     lab, ok: false, error: reason, notes: [], passed: 0, total: checks.length, score: 0,
-    checks: checks.map((c) => ({ ...c, pass: false, compared: '', detail: reason, numbers: {} })),
+    checks: checks.map((c) => ({ ...c, pass: false, compared: '', failure: 'stopped', detail: reason, numbers: {} })),
   };
 }
 

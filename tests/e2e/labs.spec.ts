@@ -243,10 +243,12 @@ test('the grader grades a folder: solutions, seeded bugs, a hang, a throw, a syn
   expect(csv).toHaveLength(1 + 5);
   const hang = JSON.parse(fs.readFileSync(path.join(out, 'hangs-on-load.json'), 'utf8'));
   expect(hang.checks[0].detail).toMatch(/ran for \d+ ms without finishing/);
+  expect(hang.checks[0].failure).toBe('stopped');
   const syntax = JSON.parse(fs.readFileSync(path.join(out, 'syntax-error.json'), 'utf8'));
   // One sentence, and no comparison claimed.
   expect(syntax.checks[0].detail).toMatch(/^your object stage did not load: Unexpected token \(the stage, line 3, column \d+\)$/);
   expect(syntax.checks[0].compared).toBe('');
+  expect(syntax.checks[0].failure).toBe('load');
 
   // A lab that does not exist is a mistake in the command: exit code 2, saying so.
   const unknown = grade(['--lab', '99', path.join(passing, 'solution.js'), '--out', out]);

@@ -42,13 +42,17 @@ export interface OtherSolution {
   source: string;
 }
 
+/** The names of the lab's `<kind>-*.js` files: seeded bugs, or other correct answers. */
+export function variantFiles(lab: number, kind: 'wrong' | 'right'): string[] {
+  return fs.readdirSync(path.join(labsDir, pad(lab))).filter((f) => f.startsWith(`${kind}-`) && f.endsWith('.js')).sort();
+}
+
 /** The lab's `<kind>-*.js` files, each applied to its solution. */
 async function variants(lab: number, kind: 'wrong' | 'right') {
   const dir = path.join(labsDir, pad(lab));
   const right = solution(lab);
-  const files = fs.readdirSync(dir).filter((f) => f.startsWith(`${kind}-`) && f.endsWith('.js')).sort();
   return Promise.all(
-    files.map(async (file) => {
+    variantFiles(lab, kind).map(async (file) => {
       const exports = (await import(path.join(dir, file))) as { changes: [string, string][] } & Record<string, unknown>;
       let source = right;
       for (const [from, to] of exports.changes) {

@@ -15,7 +15,7 @@ import { runChecks, type CheckResult } from '../../web/src/engine/lab-check';
 import { LabRunner } from '../../web/src/engine/lab-runner';
 import type { ModuleLoader } from '../../web/src/engine/student-code';
 import { LAB_CHECKS } from '../../web/src/labs/checks';
-import { labsDir, otherSolutions, seededBugs, solution, testedLabs } from '../labs/submissions';
+import { otherSolutions, seededBugs, solution, testedLabs, variantFiles } from '../labs/submissions';
 import { modelBytes } from './model-files';
 import { loadModule, root } from './module';
 
@@ -57,12 +57,12 @@ function starter(lab: number): string {
  * How a check failed a seeded bug: in its own comparison; by the frame contract,
  * which names the value the stage got wrong (a depth outside 0..1, a 1/w of 0 from
  * behind the eye), as the lab's instructions require of it; or by a crash (the stage
- * threw, or did not finish), which proves nothing about the check.
+ * did not load, threw, or did not finish), which proves nothing about the check.
  */
 function caughtHow(r: CheckResult): 'comparison' | 'contract' | 'crash' | 'missed' {
   if (r.pass) return 'missed';
-  if (r.compared) return 'comparison';
-  return /stage broke the frame: after the \w+ stage: \w+\[\d+\]/.test(r.detail) ? 'contract' : 'crash';
+  if (!r.failure) return 'comparison';
+  return r.failure === 'contract' ? 'contract' : 'crash';
 }
 
 for (const lab of testedLabs()) {
@@ -84,14 +84,14 @@ for (const lab of testedLabs()) {
       expect(repeatable(await check(lab, solution(lab)))).toEqual(repeatable(results));
     });
 
-    const others = fs.readdirSync(path.join(labsDir, String(lab).padStart(2, '0'))).filter((f) => f.startsWith('right-'));
+    const others = variantFiles(lab, 'right');
     it.skipIf(others.length === 0)(`passes every other correct answer on every check${others.length ? '' : ' (none written yet)'}`, async () => {
       for (const other of await otherSolutions(lab)) {
         for (const r of await check(lab, other.source)) expect(r.pass, `${other.name} (${other.differs}), ${r.id}: ${r.detail}`).toBe(true);
       }
     });
 
-    it('catches every seeded bug with the check named for it, in its comparison', async () => {
+    it('catches every seeded bug with the check named for it, in its comparison or by the frame contract', async () => {
       const bugs = await seededBugs(lab);
       expect(bugs.length).toBeGreaterThanOrEqual(3);
       const ids = LAB_CHECKS.get(lab)!.checks.map((c) => c.id);
@@ -100,10 +100,11 @@ for (const lab of testedLabs()) {
         expect(ids, `${bug.name} names a check the lab has`).toContain(bug.caughtBy);
         const results = await check(lab, bug.source);
         const named = results.find((r) => r.id === bug.caughtBy)!;
-        how[caughtHow(named)]++;
+        const caught = caughtHow(named);
+        how[caught]++;
         expect(named.pass, `${bug.name} should fail ${bug.caughtBy}; failing: ${failing(results).join(', ') || 'none'}`).toBe(false);
-        expect(caughtHow(named), `${bug.name} crashed ${bug.caughtBy}, which is no catch: ${named.detail}`).not.toBe('crash');
-        if (caughtHow(named) === 'comparison') expect(named.compared.length).toBeGreaterThan(20);
+        expect(caught, `${bug.name} crashed ${bug.caughtBy}, which is no catch: ${named.detail}`).not.toBe('crash');
+        if (caught === 'comparison') expect(named.compared.length).toBeGreaterThan(20);
         expect(named.detail).toMatch(/\d/); // the numbers
       }
       console.log(`lab ${lab}: ${bugs.length} seeded bugs: ${how.comparison} caught in their check's comparison, ` +

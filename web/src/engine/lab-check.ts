@@ -7,7 +7,7 @@
 // where it was, both values, and what was allowed. A picture check carries the
 // two pictures and where they differ.
 import type { StageName } from './core';
-import type { Hide, LabRunner } from './lab-runner';
+import { StageFailed, type Hide, type LabRunner } from './lab-runner';
 import { heatMap } from './picture-diff';
 
 export interface Picture {
@@ -25,8 +25,11 @@ export interface CheckResult {
   title: string;
   pass: boolean;
   /** What was compared with what; empty when the check could compare nothing
-   * (the stage did not load, threw, broke the frame or did not finish): `detail` says why. */
+   * (see `failure`): `detail` then says why. */
   compared: string;
+  /** Why nothing was compared: the stage did not load, threw, broke the frame's
+   * contract (`detail` names the value), or was stopped (it did not finish). */
+  failure?: 'load' | 'threw' | 'contract' | 'stopped';
   /** The numbers: the worst case found, or that there was none. */
   detail: string;
   numbers: Record<string, number>;
@@ -157,7 +160,8 @@ export function runChecks(lab: LabChecks, runner: LabRunner, started: (id: strin
       return { id: check.id, title: check.title, ...check.run(runner) };
     } catch (error) {
       const message = error instanceof Error ? error.message : String(error);
-      return { id: check.id, title: check.title, pass: false, compared: '', detail: message, numbers: {} };
+      const failure = error instanceof StageFailed && error.kind === 'contract' ? 'contract' : 'threw';
+      return { id: check.id, title: check.title, pass: false, compared: '', failure, detail: message, numbers: {} };
     }
   });
 }

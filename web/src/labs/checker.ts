@@ -50,13 +50,13 @@ export class LabChecker {
       }
       if (outcome.kind === 'load-error') {
         const detail = `your ${outcome.stage} stage did not load: ${outcome.message}`;
-        return checks.map((c) => ({ id: c.id, title: c.title, pass: false, compared: '', detail, numbers: {} }));
+        return checks.map((c) => ({ id: c.id, title: c.title, pass: false, compared: '', failure: 'load', detail, numbers: {} }));
       }
       this.stop();
       // Code that never loads cannot be checked at all; otherwise the next check goes on.
       const failed = outcome.loading ? checks.slice(results.length) : [checks[outcome.check]];
       for (const c of failed) {
-        results.push({ id: c.id, title: c.title, pass: false, compared: '', detail: outcome.why, numbers: { ms: Math.round(outcome.ms) } });
+        results.push({ id: c.id, title: c.title, pass: false, compared: '', failure: 'stopped', detail: outcome.why, numbers: { ms: Math.round(outcome.ms) } });
       }
     }
     return results;
