@@ -34,6 +34,9 @@ export default defineConfig({
     browserName: 'chromium',
     launchOptions: chromiumLaunchOptions,
     baseURL: devURL,
+    // A desktop window, where both of the demo's side panels start open;
+    // tests/e2e/layout.spec.ts tries a laptop's sizes.
+    viewport: { width: 1680, height: 1000 },
     navigationTimeout: 30_000,
     actionTimeout: 15_000,
     screenshot: 'only-on-failure',

@@ -17,7 +17,11 @@ function securityPolicyMeta(): Plugin {
     name: 'easel-security-policy',
     configResolved: (config) => void (dev = config.command === 'serve'),
     transformIndexHtml: () => [
-      { tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: contentSecurityPolicy({ dev }) }, injectTo: 'head-prepend' },
+      {
+        tag: 'meta',
+        attrs: { 'http-equiv': 'Content-Security-Policy', content: contentSecurityPolicy({ dev }) },
+        injectTo: 'head-prepend',
+      },
     ],
   };
 }

@@ -33,10 +33,14 @@ export const median = (values) => {
 };
 
 async function startPreview(port) {
-  const server = spawn(process.execPath, ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
-    cwd: root,
-    stdio: 'ignore',
-  });
+  const server = spawn(
+    process.execPath,
+    ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'],
+    {
+      cwd: root,
+      stdio: 'ignore',
+    },
+  );
   const url = `http://127.0.0.1:${port}/`;
   for (let i = 0; i < 300; i++) {
     try {
@@ -67,7 +71,13 @@ export async function withBenchPage({ port, viewport }, measure) {
   const { server, url } = await startPreview(port);
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
   });
   try {
     let page = await openEasel(browser, url, viewport);
@@ -106,6 +116,10 @@ export function commitMeasured() {
 export function writeResult(name, environment, result, dir = resultsDir()) {
   fs.mkdirSync(dir, { recursive: true });
   fs.writeFileSync(path.join(dir, name), JSON.stringify(result, null, 2));
-  const commit = environment.commit ? `, commit ${environment.commit.slice(0, 7)}${environment.dirty ? ' with changes' : ''}` : '';
-  console.log(`bench: Chromium ${environment.browserVersion}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}${commit}; wrote ${path.relative(root, path.join(dir, name))}`);
+  const commit = environment.commit
+    ? `, commit ${environment.commit.slice(0, 7)}${environment.dirty ? ' with changes' : ''}`
+    : '';
+  console.log(
+    `bench: Chromium ${environment.browserVersion}, ${environment.cores} cores, cross-origin isolated: ${environment.isolated}${commit}; wrote ${path.relative(root, path.join(dir, name))}`,
+  );
 }

@@ -53,8 +53,12 @@ function chosenPlan() {
 const rowName = (spec) => `${spec.model}, ${spec.mode}, ${spec.renderer}`;
 
 function describe(row) {
-  const e = row.error ? `coverage ${f.percent(row.error.coverage).padStart(7)} mean ${f.diff(row.error.meanDiff).padStart(6)}` : 'no reference'.padEnd(27);
-  const gl = row.versusWebgl2 ? `  vs webgl2: coverage ${f.percent(row.versusWebgl2.coverage)} mean ${f.diff(row.versusWebgl2.meanDiff)}` : '';
+  const e = row.error
+    ? `coverage ${f.percent(row.error.coverage).padStart(7)} mean ${f.diff(row.error.meanDiff).padStart(6)}`
+    : 'no reference'.padEnd(27);
+  const gl = row.versusWebgl2
+    ? `  vs webgl2: coverage ${f.percent(row.versusWebgl2.coverage)} mean ${f.diff(row.versusWebgl2.meanDiff)}`
+    : '';
   return `${row.model.padEnd(12)} ${f.count(row.triangles).padStart(8)}  ${row.mode.padEnd(9)} ${row.renderer.padEnd(16)} ${f.fps(row.fps).padStart(6)} fps  ${f.ms(row.medianMs).padStart(7)} ms (p95 ${f.ms(row.p95Ms)})  ${e}${gl}`;
 }
 
@@ -97,7 +101,7 @@ function writeOutputs(result, environment) {
   for (const [name, text] of Object.entries(files)) fs.writeFileSync(path.join(results, name), text);
   console.log(`bench: wrote ${path.relative(root, results) || results}/{${Object.keys(files).join(',')}}`);
   if (results !== path.join(root, 'bench/results')) {
-    console.log('bench: the repository\'s results (bench/results/) are unchanged: --save writes there');
+    console.log("bench: the repository's results (bench/results/) are unchanged: --save writes there");
     return;
   }
   placeResults({ force: true });
@@ -106,34 +110,41 @@ function writeOutputs(result, environment) {
 async function main() {
   const started = performance.now();
   const plan = chosenPlan();
-  const failed = await withBenchPage({ port, viewport: { width: 1680, height: 960 } }, async (page, environment, reopen) => {
-    const offered = await page.evaluate(() => ({ variants: window.easel.variants('raster'), models: window.easel.models() }));
-    const renderers = rendererNames(offered.variants);
-    if (!renderers.includes('webgl2')) console.warn('bench: this build has no webgl2 renderer: no baseline, no figures against WebGL2');
-    const { rows: specs, missing } = planRows(plan, { renderers, models: offered.models });
-    for (const model of missing) console.warn(`bench: ${model} is not in this deployment (npm run models)`);
-    console.log(`bench: the ${planName} set, ${specs.length} rows: ${renderersOf(specs).join(', ')}`);
-    const { rows, failures } = await measureRows(reopen, specs);
-    console.log('bench: hard cases');
-    const hardCases = await measureHardCases(await reopen()).catch((error) => {
-      failures.push({ what: 'the hard cases', message: error.message });
-      return [];
-    });
-    const result = {
-      ...environment,
-      ...SIZE,
-      plan: planName,
-      date: new Date().toISOString(),
-      elapsedS: (performance.now() - started) / 1000,
-      rows,
-      costFits: costFits(rows),
-      hardCases,
-      missing,
-      failures,
-    };
-    writeOutputs(result, environment);
-    return failures.length;
-  });
+  const failed = await withBenchPage(
+    { port, viewport: { width: 1680, height: 960 } },
+    async (page, environment, reopen) => {
+      const offered = await page.evaluate(() => ({
+        variants: window.easel.variants('raster'),
+        models: window.easel.models(),
+      }));
+      const renderers = rendererNames(offered.variants);
+      if (!renderers.includes('webgl2'))
+        console.warn('bench: this build has no webgl2 renderer: no baseline, no figures against WebGL2');
+      const { rows: specs, missing } = planRows(plan, { renderers, models: offered.models });
+      for (const model of missing) console.warn(`bench: ${model} is not in this deployment (npm run models)`);
+      console.log(`bench: the ${planName} set, ${specs.length} rows: ${renderersOf(specs).join(', ')}`);
+      const { rows, failures } = await measureRows(reopen, specs);
+      console.log('bench: hard cases');
+      const hardCases = await measureHardCases(await reopen()).catch((error) => {
+        failures.push({ what: 'the hard cases', message: error.message });
+        return [];
+      });
+      const result = {
+        ...environment,
+        ...SIZE,
+        plan: planName,
+        date: new Date().toISOString(),
+        elapsedS: (performance.now() - started) / 1000,
+        rows,
+        costFits: costFits(rows),
+        hardCases,
+        missing,
+        failures,
+      };
+      writeOutputs(result, environment);
+      return failures.length;
+    },
+  );
   console.log(`bench: ${Math.round((performance.now() - started) / 1000)} s`);
   if (failed) {
     console.error(`bench: ${failed} measurements failed (see "Not measured" in latest.md)`);

@@ -71,10 +71,15 @@ async function main() {
       window.easel.student.on((e) => e.type !== 'profile' && window.__stageErrors.push(e));
     });
     const counts = await page.evaluate((m) => window.easel.load(m), model);
-    await page.evaluate(
-      (o) => window.easel.set(o),
-      { width: 800, height: 600, shading, raster: 'halfspace', zbuffer: true, cull: true, debug: 'none' },
-    );
+    await page.evaluate((o) => window.easel.set(o), {
+      width: 800,
+      height: 600,
+      shading,
+      raster: 'halfspace',
+      zbuffer: true,
+      cull: true,
+      debug: 'none',
+    });
     await page.evaluate((on) => window.easel.student.setContractCheck(on), contract);
 
     // The pictures first: each JavaScript stage against the reference, and against each other.
@@ -84,7 +89,8 @@ async function main() {
       pictures[row.name] = await picture(page, row.name);
     }
     const sameAsDirect = await page.evaluate(() => {
-      const a = window.__pictures['js-direct'], b = window.__pictures['js-accessors'];
+      const a = window.__pictures['js-direct'],
+        b = window.__pictures['js-accessors'];
       return a.length === b.length && a.every((v, i) => v === b[i]);
     });
 
@@ -94,7 +100,10 @@ async function main() {
         await use(page, row);
         const r = await page.evaluate((n) => window.easel.bench(n), frames);
         const active = await page.evaluate(() => window.easel.student.active());
-        if (row.file && !active.includes('raster')) throw new Error(`${row.name} stopped during the benchmark: ${JSON.stringify(await page.evaluate(() => window.__stageErrors))}`);
+        if (row.file && !active.includes('raster'))
+          throw new Error(
+            `${row.name} stopped during the benchmark: ${JSON.stringify(await page.evaluate(() => window.__stageErrors))}`,
+          );
         samples[row.name].push(r);
       }
     }
@@ -114,20 +123,35 @@ async function main() {
         renderMs: m((r) => r.renderMs),
         stages,
         rounds: runs.map((r) => ({ medianMs: r.medianMs, p95Ms: r.p95Ms, fps: r.fps, rasterMs: r.stages.raster })),
-        ...(row.file ? { file: row.file, differingFromReference: pictures[row.name].differing, coveredPixels: pictures[row.name].covered } : {}),
+        ...(row.file
+          ? {
+              file: row.file,
+              differingFromReference: pictures[row.name].differing,
+              coveredPixels: pictures[row.name].covered,
+            }
+          : {}),
       };
     });
     const ref = rows[0];
-    console.log(`${model} (${counts.triangles} triangles), 800x600, ${shading}, z-buffer on, contract check ${contract ? 'on' : 'off'}; ${rounds} rounds of ${frames} frames, medians`);
-    console.log(`${'raster stage'.padEnd(46)} ${'median ms'.padStart(10)} ${'p95 ms'.padStart(8)} ${'fps'.padStart(7)} ${'raster ms'.padStart(10)} ${'vs ref'.padStart(7)}  differing px`);
+    console.log(
+      `${model} (${counts.triangles} triangles), 800x600, ${shading}, z-buffer on, contract check ${contract ? 'on' : 'off'}; ${rounds} rounds of ${frames} frames, medians`,
+    );
+    console.log(
+      `${'raster stage'.padEnd(46)} ${'median ms'.padStart(10)} ${'p95 ms'.padStart(8)} ${'fps'.padStart(7)} ${'raster ms'.padStart(10)} ${'vs ref'.padStart(7)}  differing px`,
+    );
     for (const r of rows) {
       const slower = r === ref ? '' : `${(r.rasterMs / ref.rasterMs).toFixed(1)}x`;
       const diff = r.differingFromReference === undefined ? '' : String(r.differingFromReference);
-      console.log(`${r.style.padEnd(46)} ${r.medianMs.toFixed(2).padStart(10)} ${r.p95Ms.toFixed(2).padStart(8)} ${r.fps.toFixed(1).padStart(7)} ${r.rasterMs.toFixed(2).padStart(10)} ${slower.padStart(7)}  ${diff}`);
+      console.log(
+        `${r.style.padEnd(46)} ${r.medianMs.toFixed(2).padStart(10)} ${r.p95Ms.toFixed(2).padStart(8)} ${r.fps.toFixed(1).padStart(7)} ${r.rasterMs.toFixed(2).padStart(10)} ${slower.padStart(7)}  ${diff}`,
+      );
     }
-    const direct = rows[1], accessors = rows[2];
+    const direct = rows[1],
+      accessors = rows[2];
     const cost = (100 * (accessors.rasterMs - direct.rasterMs)) / direct.rasterMs;
-    console.log(`accessors against direct arrays: raster stage ${cost >= 0 ? '+' : ''}${cost.toFixed(0)}% time, ${accessors.fps.toFixed(1)} against ${direct.fps.toFixed(1)} fps; same picture: ${sameAsDirect}`);
+    console.log(
+      `accessors against direct arrays: raster stage ${cost >= 0 ? '+' : ''}${cost.toFixed(0)}% time, ${accessors.fps.toFixed(1)} against ${direct.fps.toFixed(1)} fps; same picture: ${sameAsDirect}`,
+    );
     const stageErrors = await page.evaluate(() => window.__stageErrors);
     const out = {
       ...environment,

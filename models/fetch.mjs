@@ -129,7 +129,7 @@ function readTarEntries(tgzPath, wanted) {
     const size = parseInt(text(at + 124, 12).trim() || '0', 8);
     const type = String.fromCharCode(tar[at + 156] || 48);
     const prefix = text(at + 345, 155);
-    let name = longName ?? (prefix ? `${prefix}/${text(at, 100)}` : text(at, 100));
+    const name = longName ?? (prefix ? `${prefix}/${text(at, 100)}` : text(at, 100));
     longName = null;
     const body = tar.subarray(at + 512, at + 512 + size);
     if (type === 'x') {
@@ -233,8 +233,15 @@ try {
   }
 
   // Files of an earlier layout (a model renamed, a source that moved) go.
-  const served = new Set(['index.json', ...index.flatMap((e) => [e.url, e.texture]).filter(Boolean).map((u) => path.basename(u))]);
-  for (const f of fs.readdirSync(outDir)) if (!served.has(f) && !f.includes('.tmp-')) removeIfPresent(path.join(outDir, f));
+  const served = new Set([
+    'index.json',
+    ...index
+      .flatMap((e) => [e.url, e.texture])
+      .filter(Boolean)
+      .map((u) => path.basename(u)),
+  ]);
+  for (const f of fs.readdirSync(outDir))
+    if (!served.has(f) && !f.includes('.tmp-')) removeIfPresent(path.join(outDir, f));
 
   const indexPath = path.join(outDir, 'index.json');
   const json = `${JSON.stringify(index, null, 2)}\n`;
@@ -244,7 +251,8 @@ try {
   } catch {}
   if (old !== json) writeAtomic(indexPath, json); // unchanged: leave it, the dev server would reload
 
-  if (missing.length) console.warn(`${tag} warning: not available here: ${missing.join(', ')} (left out of index.json)`);
+  if (missing.length)
+    console.warn(`${tag} warning: not available here: ${missing.join(', ')} (left out of index.json)`);
   const how = counts.placed ? `${counts.placed} placed, ${counts.cached} cached` : 'cached';
   console.log(`${tag} ok (${index.length} file models, ${how}${notes.length ? `; ${notes.join('; ')}` : ''})`);
 } catch (e) {

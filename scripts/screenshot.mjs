@@ -56,7 +56,15 @@ const url = `http://127.0.0.1:${port}/`;
 // The preview server sends COOP/COEP (vite.config.ts): frames in shared memory.
 const server = spawn(
   process.execPath,
-  [path.join(root, 'node_modules/vite/bin/vite.js'), 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'],
+  [
+    path.join(root, 'node_modules/vite/bin/vite.js'),
+    'preview',
+    '--host',
+    '127.0.0.1',
+    '--port',
+    String(port),
+    '--strictPort',
+  ],
   { cwd: root, stdio: ['ignore', 'ignore', 'inherit'] },
 );
 
@@ -65,7 +73,13 @@ try {
   await waitFor(url, 30_000, server);
   browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
   });
   const page = await browser.newPage({ viewport: VIEWPORT, deviceScaleFactor: 1 });
   const errors = [];

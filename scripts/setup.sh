@@ -30,6 +30,7 @@ command -v em++ >/dev/null 2>&1 || missing+=(emscripten)
 command -v make >/dev/null 2>&1 || missing+=(make)
 command -v g++ >/dev/null 2>&1 || missing+=(g++)
 command -v flock >/dev/null 2>&1 || missing+=(util-linux)
+command -v clang-format >/dev/null 2>&1 || missing+=(clang-format)
 if [ ${#missing[@]} -gt 0 ]; then
   if [ "$(id -u)" -ne 0 ]; then
     fail "missing system packages: ${missing[*]}. Install them with:

@@ -1,6 +1,7 @@
 #!/usr/bin/env node
-// `npm test` after scripts/setup.sh: unit tests (Vitest), the production build
-// (Vite: dist/ is what the end-to-end tests serve statically), then end-to-end tests
+// `npm test` after scripts/setup.sh: unit tests (Vitest), the types, the style (Biome,
+// clang-format), the production build (Vite: dist/ is what the end-to-end tests
+// serve statically), then end-to-end tests
 // (Playwright, Debian's Chromium). Counts come from each runner's JSON report, and
 // the last line printed is the sum over both runners (skips, such as a model file
 // this machine lacks, are counted and named on the lines before it):
@@ -76,9 +77,7 @@ function freePort(preferred) {
 
 function hasSpecs(dir) {
   if (!fs.existsSync(dir)) return false;
-  return fs
-    .readdirSync(dir, { recursive: true })
-    .some((f) => /\.(spec|test)\.[cm]?[jt]sx?$/.test(String(f)));
+  return fs.readdirSync(dir, { recursive: true }).some((f) => /\.(spec|test)\.[cm]?[jt]sx?$/.test(String(f)));
 }
 
 const total = { passed: 0, failed: 0, skipped: 0 };
@@ -122,12 +121,7 @@ fs.mkdirSync(reports, { recursive: true });
 // ---- unit: Vitest -----------------------------------------------------------------
 {
   const out = path.join(reports, 'vitest.json');
-  const code = await run(bin('vitest'), [
-    'run',
-    '--reporter=default',
-    '--reporter=json',
-    `--outputFile.json=${out}`,
-  ]);
+  const code = await run(bin('vitest'), ['run', '--reporter=default', '--reporter=json', `--outputFile.json=${out}`]);
   const r = readJson(out);
   if (!r) {
     count('unit', 0, 1, 0, 0);
@@ -137,18 +131,30 @@ fs.mkdirSync(reports, { recursive: true });
     const brokenFiles = (r.testResults ?? []).filter(
       (f) => f.status === 'failed' && !(f.assertionResults ?? []).some((a) => a.status === 'failed'),
     ).length;
-    count('unit', r.numPassedTests ?? 0, (r.numFailedTests ?? 0) + brokenFiles,
-      (r.numPendingTests ?? 0) + (r.numTodoTests ?? 0), code);
+    count(
+      'unit',
+      r.numPassedTests ?? 0,
+      (r.numFailedTests ?? 0) + brokenFiles,
+      (r.numPendingTests ?? 0) + (r.numTodoTests ?? 0),
+      code,
+    );
     skippedNames.push(...vitestSkips(r));
   }
 }
 
-// ---- types and build: tsc, Vite ---------------------------------------------------
-// Each counts as one check: the types of every TypeScript file, then dist/ (which
-// the end-to-end tests serve). The build runs under the build lock: dist/ must copy
-// a finished WebAssembly module.
+// ---- types, style and build: tsc, Biome, clang-format, Vite -----------------------
+// Each counts as one check: the types of every TypeScript file and of the JavaScript
+// under @ts-check; the format and lint of the TypeScript, JavaScript and CSS
+// (biome.json); the format of the C++ (.clang-format); then dist/ (which the
+// end-to-end tests serve). The build runs under the build lock: dist/ must copy a
+// finished WebAssembly module.
+const cpp = spawnSync('git', ['ls-files', 'wasm/*.cpp', 'wasm/*.h'], { cwd: root, encoding: 'utf8' })
+  .stdout.split('\n')
+  .filter(Boolean);
 for (const [name, cmd, args] of [
   ['typecheck', bin('tsc'), ['--noEmit']],
+  ['lint and format', bin('biome'), ['ci', '--reporter=summary', '.']],
+  ['C++ format', 'clang-format', ['--dry-run', '--Werror', ...cpp]],
   ['build', 'flock', ['/tmp/easel-make.lock', bin('vite'), 'build', '--logLevel', 'warn']],
 ]) {
   console.log(`\ntest: ${name}`);

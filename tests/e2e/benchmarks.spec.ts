@@ -29,7 +29,11 @@ const LATEST = {
   height: 600,
   plan: 'quick',
   date: '2026-12-12T09:00:00.000Z',
-  rows: [row('teapot', 'easel:halfspace', 400, 1e-4), row('teapot', 'webgl2', 110, 0.01), row('bunny', 'easel:halfspace', 90, 1e-4)],
+  rows: [
+    row('teapot', 'easel:halfspace', 400, 1e-4),
+    row('teapot', 'webgl2', 110, 0.01),
+    row('bunny', 'easel:halfspace', 90, 1e-4),
+  ],
   hardCases: [{ case: 'fan', raster: 'halfspace', invariant: 'each pixel once', holds: true }],
 };
 
@@ -53,7 +57,8 @@ test('shows the latest results: a line per row, and the plots', async ({ page, p
   // the two teapot rows on its ladder.
   await expect(points(page)).toHaveCount(3 + 2);
   await expect(page.locator('dialog#benchmarks .caption')).toHaveText(
-    'measured on Chromium 156.0.8078.73 (headless), 2 cores, 12 Dec 2026, commit c0ffee0, not in this browser · the quick set, 3 rows');
+    'measured on Chromium 156.0.8078.73 (headless), 2 cores, 12 Dec 2026, commit c0ffee0, not in this browser · the quick set, 3 rows',
+  );
   await expect(page.locator('dialog#benchmarks .chip')).toHaveText('halfspace 1/1');
   await page.keyboard.press('Escape');
   await expect(page.locator('dialog#benchmarks')).toBeHidden();

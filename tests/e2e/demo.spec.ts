@@ -3,6 +3,7 @@
 // page (shared memory when cross-origin isolated, transfer on a plain static host).
 import type { Page } from '@playwright/test';
 import { expect, openEasel, test } from './fixtures';
+import { labFolders } from '../labs/submissions';
 
 // The clear colour the tests ask for, so "background" means something exact.
 const BACKGROUND = [32, 36, 42];
@@ -70,7 +71,7 @@ test('the demo starts, cross-origin isolated, with frames in shared memory', asy
   }
   expect(state.rasters).toEqual(expect.arrayContaining(['dda', 'halfspace', 'canvas2d']));
   await expect(page.locator('canvas#view')).toBeVisible();
-  await expect(page.locator('#overlay')).toContainText('fps');
+  await expect(page.locator('#frame-bar')).toContainText('fps');
   expect(pageErrors).toEqual([]);
 });
 
@@ -135,7 +136,8 @@ test('dragging on the canvas turns the camera', async ({ page }) => {
   await page.evaluate(() => window.easel.load('teapot'));
   const before = await picture(page);
   const box = (await page.locator('canvas#view').boundingBox())!;
-  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  const x = box.x + box.width / 2,
+    y = box.y + box.height / 2;
   await page.mouse.move(x, y);
   await page.mouse.down();
   await page.mouse.move(x + 60, y + 10, { steps: 6 });
@@ -169,13 +171,23 @@ test('a bad OBJ file shows its error, and the previous model keeps rendering', a
 test('a generated shape loads at another tessellation; a model file takes none', async ({ page }) => {
   await openEasel(page);
   // Newell's 32 patches at n x n quads, less the 8n zero-area triangles at the poles.
-  for (const n of [3, 12]) expect(await page.evaluate((n) => window.easel.load('teapot', { tessellation: n }), n)).toMatchObject({ triangles: 64 * n * n - 8 * n });
+  for (const n of [3, 12])
+    expect(await page.evaluate((n) => window.easel.load('teapot', { tessellation: n }), n)).toMatchObject({
+      triangles: 64 * n * n - 8 * n,
+    });
   for (const [name, tessellation, message] of [
     ['teapot', 0, /whole number from 1 to 256, not 0/],
     ['sphere', 2.5, /whole number from 1 to 256, not 2.5/],
     ['bunny', 8, /'bunny' is a model file; only the generated shapes/],
   ] as const) {
-    const error = await page.evaluate(([m, t]) => window.easel.load(m, { tessellation: t }).then(() => 'loaded', (e) => e.message), [name, tessellation] as const);
+    const error = await page.evaluate(
+      ([m, t]) =>
+        window.easel.load(m, { tessellation: t }).then(
+          () => 'loaded',
+          (e) => e.message,
+        ),
+      [name, tessellation] as const,
+    );
     expect(error).toMatch(message);
   }
 });
@@ -203,12 +215,19 @@ test('errors from window.easel say what was wrong', async ({ page }) => {
   expect(messages[2]).toContain('glossy');
 });
 
-test('material and lights from window.easel light the picture; bad ones are named at once', async ({ page, pageErrors }) => {
+test('material and lights from window.easel light the picture; bad ones are named at once', async ({
+  page,
+  pageErrors,
+}) => {
   await start(page);
   await page.evaluate(() => window.easel.load('sphere'));
   // Red, lit by ambient only: the centre is the albedo times the ambient weight.
   await page.evaluate(() =>
-    window.easel.set({ shading: 'flat', material: { albedo: [1, 0, 0], ambient: 1, diffuse: 0, specular: 0 }, lights: [] }),
+    window.easel.set({
+      shading: 'flat',
+      material: { albedo: [1, 0, 0], ambient: 1, diffuse: 0, specular: 0 },
+      lights: [],
+    }),
   );
   const red = await picture(page);
   expect(red.center).toEqual([255, 0, 0]);
@@ -216,7 +235,10 @@ test('material and lights from window.easel light the picture; bad ones are name
   await page.evaluate(() =>
     window.easel.set({
       material: { albedo: [1, 0, 0], ambient: 0.2, diffuse: 0.8, specular: 0 },
-      lights: [{ kind: 'directional', direction: [0, 0.3, 1] }, { kind: 'point', position: [0, 5, 5], color: [0.2, 0.2, 0.2] }],
+      lights: [
+        { kind: 'directional', direction: [0, 0.3, 1] },
+        { kind: 'point', position: [0, 5, 5], color: [0.2, 0.2, 0.2] },
+      ],
     }),
   );
   const lit = await picture(page);
@@ -286,26 +308,33 @@ test('each frame is presented once, and frames keep coming', async ({ page }) =>
   expect(samples[samples.length - 1].presented).toBeGreaterThan(samples[0].presented);
 });
 
-test('bench times back-to-back frames, presenting included', async ({ page }) => {
+test('bench times back-to-back frames, presenting included, with every row of the profile', async ({ page }) => {
   await start(page);
   await page.evaluate(() => window.easel.load('teapot'));
   const r = await page.evaluate(() => window.easel.bench(30));
   expect(r.medianMs).toBeGreaterThan(0);
   expect(r.p95Ms).toBeGreaterThanOrEqual(r.medianMs);
   expect(r.fps).toBeCloseTo(1000 / r.medianMs, 6);
-  for (const stage of ['object', 'world', 'view', 'screen', 'raster', 'present']) {
-    expect(r.stages[stage], stage).toBeGreaterThanOrEqual(0);
-  }
+  const rows = ['setup', 'clear', 'object', 'world', 'view', 'screen', 'raster', 'hand-off', 'present'];
+  expect(Object.keys(r.stages)).toEqual(rows);
+  for (const row of rows) expect(r.stages[row], row).toBeGreaterThanOrEqual(0);
 });
 
-test('dist/ on a static host without COOP/COEP: frames by transfer, the bunny renders', async ({ page, staticURL, pageErrors }) => {
+test('dist/ on a static host without COOP/COEP: frames by transfer, the bunny renders', async ({
+  page,
+  staticURL,
+  pageErrors,
+}) => {
   await start(page, `${staticURL}/`);
   const state = await page.evaluate(() => ({ isolated: self.crossOriginIsolated, path: window.easel.stats().path }));
   expect(state.isolated).toBe(false);
   expect(state.path).toBe('transfer');
   // Service workers are off here, so the site's could not isolate the page: it says why.
   await expect(page.locator('#path')).toHaveText('Frames by transfer · page not isolated');
-  await expect(page.locator('#path')).toHaveAttribute('title', /not isolated: the service worker did not start \(registration was refused\)/);
+  await expect(page.locator('#path')).toHaveAttribute(
+    'title',
+    /not isolated: the service worker did not start \(registration was refused\)/,
+  );
   await page.evaluate(() => window.easel.load('bunny'));
   await expectSilhouette(page);
   const s = await page.evaluate(() => window.easel.stats());
@@ -318,5 +347,5 @@ test('the demo leads to the labs', async ({ page }) => {
   await openEasel(page);
   await page.getByRole('link', { name: /The labs/ }).click();
   await expect(page).toHaveURL(/labs\.html$/);
-  await expect(page.locator('.lab-card')).toHaveCount(14);
+  await expect(page.locator('.lab-card')).toHaveCount(labFolders().length);
 });

@@ -24,8 +24,10 @@ const OPEN = {
 };
 
 function body(path: string): { type: string; text: string } {
-  if (path.startsWith('/classic.js')) return { type: 'text/javascript', text: `self.leaked = ${JSON.stringify(SECRET)};` };
-  if (path.startsWith('/module.js')) return { type: 'text/javascript', text: `export const secret = ${JSON.stringify(SECRET)};` };
+  if (path.startsWith('/classic.js'))
+    return { type: 'text/javascript', text: `self.leaked = ${JSON.stringify(SECRET)};` };
+  if (path.startsWith('/module.js'))
+    return { type: 'text/javascript', text: `export const secret = ${JSON.stringify(SECRET)};` };
   if (path.startsWith('/events')) return { type: 'text/event-stream', text: `data: ${SECRET}\n\n` };
   return { type: 'text/plain', text: SECRET };
 }

@@ -50,9 +50,11 @@ test('autosave: text typed and reloaded at once is still there, and does not run
   await page.reload(); // at once: no time for the 300 ms save; the page's pagehide flush keeps it
   await openEasel(page);
   await openTab(page, 'view');
-  expect((await editorText(page, 'view')).startsWith(mark + '\n')).toBe(true);
+  expect((await editorText(page, 'view')).startsWith(`${mark}\n`)).toBe(true);
   await expect(page.locator('#code-editor .cm-line').first()).toHaveText(mark);
-  await expect(page.locator('#code-status')).toHaveText('reference · your saved code is in the editor; it runs only when you press Run');
+  await expect(page.locator('#code-status')).toHaveText(
+    'reference · your saved code is in the editor; it runs only when you press Run',
+  );
   await expect(page.locator('#code-tab-view')).toHaveAttribute('data-mode', 'reference');
   // The other tabs were not touched, and are not marked as saved.
   await openTab(page, 'world');
@@ -92,7 +94,9 @@ test('export, clear, import: the same code comes back, and does not run', async 
   await page.setInputFiles('#code-import-file', file);
   await expect(page.locator('#code-note')).toContainText('Imported object, world, view, screen, raster, helpers');
   expect(await editorText(page, 'raster')).toBe(raster);
-  await expect(page.locator('#code-status')).toHaveText('reference · the imported code is in the editor; it runs only when you press Run');
+  await expect(page.locator('#code-status')).toHaveText(
+    'reference · the imported code is in the editor; it runs only when you press Run',
+  );
   await openTab(page, 'helpers');
   expect(await editorText(page, 'helpers')).toBe(helpers);
 
@@ -107,8 +111,18 @@ test('export, clear, import: the same code comes back, and does not run', async 
 test('import says exactly what it could not read, and keeps that code', async ({ page }) => {
   await openTab(page, 'raster');
   const before = await editorText(page, 'raster');
-  const file = { format: 'easel-code', version: 1, lab: 'demo', savedAt: new Date().toISOString(), stages: { raster: 42, view: '// imported view\nexport default function view(frame) {}\n' } };
-  await page.setInputFiles('#code-import-file', { name: 'mixed.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
+  const file = {
+    format: 'easel-code',
+    version: 1,
+    lab: 'demo',
+    savedAt: new Date().toISOString(),
+    stages: { raster: 42, view: '// imported view\nexport default function view(frame) {}\n' },
+  };
+  await page.setInputFiles('#code-import-file', {
+    name: 'mixed.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(file)),
+  });
   await expect(page.locator('#code-note')).toHaveText(
     'Imported view from mixed.json; press Run to use it. stages.raster is not text (it is the number 42); kept your current raster code.',
   );
@@ -116,7 +130,11 @@ test('import says exactly what it could not read, and keeps that code', async ({
   await openTab(page, 'view');
   expect(await editorText(page, 'view')).toBe(file.stages.view);
 
-  await page.setInputFiles('#code-import-file', { name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('not json at all') });
+  await page.setInputFiles('#code-import-file', {
+    name: 'notes.txt',
+    mimeType: 'text/plain',
+    buffer: Buffer.from('not json at all'),
+  });
   await expect(page.locator('#code-note')).toContainText('The file is not JSON');
   await expect(page.locator('#code-note')).toContainText('kept all your current code');
 });
@@ -124,13 +142,18 @@ test('import says exactly what it could not read, and keeps that code', async ({
 test('a syntax error shows at its line and column, and nothing is sent', async ({ page, pageErrors }) => {
   await openTab(page, 'raster');
   // The start of line 4 (a line element per line of text, however it wraps).
-  await page.locator('#code-editor .cm-line').nth(3).click({ position: { x: 1, y: 2 } });
+  await page
+    .locator('#code-editor .cm-line')
+    .nth(3)
+    .click({ position: { x: 1, y: 2 } });
   await page.keyboard.type('const broken = ;');
   await page.keyboard.press('Enter');
   await page.keyboard.press('Control+Enter');
 
   await expect(page.locator('#code-message')).toHaveText('Syntax error, line 4, column 16: Unexpected token');
-  await expect(page.locator('#code-status')).toHaveText('syntax error at line 4, column 16: nothing sent, still on the reference');
+  await expect(page.locator('#code-status')).toHaveText(
+    'syntax error at line 4, column 16: nothing sent, still on the reference',
+  );
   await expect(page.locator('#code-tab-raster')).toHaveAttribute('data-mode', 'error');
   // The line is marked: tinted, its number red, the token underlined.
   await expect(page.locator('.cm-line.cm-error-line')).toHaveText('const broken = ;');
@@ -168,7 +191,10 @@ test('completion after frame. lists the fields with their docs; hovering one sho
   await expect(page.locator('.cm-tooltip-hover')).toContainText('StageFrame.drawCount: number');
 });
 
-test('the starters run in the render thread; the raster starter draws what the reference draws', async ({ page, pageErrors }) => {
+test('the starters run in the render thread; the raster starter draws what the reference draws', async ({
+  page,
+  pageErrors,
+}) => {
   await page.evaluate(() => window.easel.set({ shading: 'flat' }));
   await openTab(page, 'raster');
   await page.click('#code-run');
@@ -180,7 +206,7 @@ test('the starters run in the render thread; the raster starter draws what the r
   // The profiler marks the stage that runs student code, and shows the reference's time too.
   await expect(page.locator('.profile-mine:visible')).toHaveCount(1);
   await expect(page.locator('#code-profile')).toContainText('your code in raster');
-  await expect(page.locator('.profile-value.ref').first()).toContainText('ref ');
+  await expect(page.locator('.profile-value.ref:visible').first()).toContainText('ref ');
 
   // Every other starter runs too, with the helpers they import.
   for (const tab of ['object', 'world', 'view', 'screen']) {
@@ -188,7 +214,13 @@ test('the starters run in the render thread; the raster starter draws what the r
     await page.click('#code-mode-mine + label');
     await expect(page.locator('#code-status')).toHaveText('running mine');
   }
-  expect((await page.evaluate(() => window.easel.student.active())).sort()).toEqual(['object', 'raster', 'screen', 'view', 'world']);
+  expect((await page.evaluate(() => window.easel.student.active())).sort()).toEqual([
+    'object',
+    'raster',
+    'screen',
+    'view',
+    'world',
+  ]);
   // All five: colours a level apart here and there (doubles against floats), no more.
   const all = await page.evaluate(async () => {
     const p = await window.easel.student.compare();
@@ -205,7 +237,11 @@ test('the starters run in the render thread; the raster starter draws what the r
   expect(pageErrors).toEqual([]);
 });
 
-test('on a static host without cross-origin isolation the panel works the same', async ({ page, staticURL, pageErrors }) => {
+test('on a static host without cross-origin isolation the panel works the same', async ({
+  page,
+  staticURL,
+  pageErrors,
+}) => {
   await openEasel(page, `${staticURL}/`);
   expect(await page.evaluate(() => self.crossOriginIsolated)).toBe(false);
   await openTab(page, 'screen');

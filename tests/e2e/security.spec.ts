@@ -6,7 +6,7 @@
 // - the same with the site's service worker, which isolates the page;
 // - dist/ on a host that sends no headers at all (the static server with --bare),
 //   service workers off: only the build's meta tag, which governs the page but not
-//   its workers, so there the threads' own confinement (engine/confine.ts) is all
+//   its workers, so there the threads' own confinement (engine/worker/confine.ts) is all
 //   that stands.
 import { spawn } from 'node:child_process';
 
@@ -89,7 +89,9 @@ function tries(message: string): Record<string, string> {
 
 /** dist/ from a host that sends no headers: the static server with --bare. */
 async function startBareHost(): Promise<{ url: string; stop(): void }> {
-  const server = spawn(process.execPath, ['scripts/serve-static.mjs', '--dir', 'dist', '--port', '0', '--bare'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  const server = spawn(process.execPath, ['scripts/serve-static.mjs', '--dir', 'dist', '--port', '0', '--bare'], {
+    stdio: ['ignore', 'pipe', 'inherit'],
+  });
   const url = await new Promise<string>((resolve, reject) => {
     let out = '';
     server.stdout.on('data', (chunk) => {
@@ -126,7 +128,11 @@ for (const way of WAYS) {
   test.describe(way.name, () => {
     test.use({ serviceWorkers: way.serviceWorkers });
 
-    test('isolated as the way allows, and refuses a third-party script and an inline one', async ({ page, devURL, staticURL }) => {
+    test('isolated as the way allows, and refuses a third-party script and an inline one', async ({
+      page,
+      devURL,
+      staticURL,
+    }) => {
       let loads = 0;
       page.on('load', () => loads++);
       await openEasel(page, at(way, { devURL, staticURL }));
@@ -141,7 +147,9 @@ for (const way of WAYS) {
       const outcome = await page.evaluate(
         () =>
           new Promise<string>((resolve) => {
-            document.addEventListener('securitypolicyviolation', (e) => resolve(`blocked ${e.violatedDirective}`), { once: true });
+            document.addEventListener('securitypolicyviolation', (e) => resolve(`blocked ${e.violatedDirective}`), {
+              once: true,
+            });
             const s = document.createElement('script');
             s.src = 'https://third-party.invalid/x.js';
             s.onload = () => resolve('loaded');
@@ -165,14 +173,33 @@ for (const way of WAYS) {
       await page.waitForFunction(() => (window as any).easel.stats().presentedFrames > 0);
     });
 
-    test("a student stage reaches no other origin, and is told it is the site's policy", async ({ page, devURL, staticURL, pageErrors }) => {
+    test("a student stage reaches no other origin, and is told it is the site's policy", async ({
+      page,
+      devURL,
+      staticURL,
+      pageErrors,
+    }) => {
       await openEasel(page, at(way, { devURL, staticURL }));
       expect(await page.evaluate(() => (window as any).easel.stats().path)).toBe(way.path);
-      const result: any = await page.evaluate((s) => (window as any).easel.student.setCode('raster', s), callingOut(other.url));
+      const result: any = await page.evaluate(
+        (s) => (window as any).easel.student.setCode('raster', s),
+        callingOut(other.url),
+      );
       expect(result.ok).toBe(false);
       const got = tries(result.error.message);
       expect(Object.keys(got).sort()).toEqual(
-        ['Function', 'EventSource', 'Worker', 'WebSocket', 'XMLHttpRequest', 'caches', 'eval', 'fetch', 'fetch(Request)', 'importScripts'].sort(),
+        [
+          'Function',
+          'EventSource',
+          'Worker',
+          'WebSocket',
+          'XMLHttpRequest',
+          'caches',
+          'eval',
+          'fetch',
+          'fetch(Request)',
+          'importScripts',
+        ].sort(),
       );
       for (const [how, what] of Object.entries(got)) {
         expect(what, how).toMatch(/^refused: /);
@@ -182,7 +209,10 @@ for (const way of WAYS) {
       // Imports are refused before the module loads, static or dynamic.
       for (const [stage, line] of [
         [`import { secret } from '${other.url}/module.js';\nexport default function raster(f) {}\n`, 1],
-        [`export default function raster(f) {}\nconst m = await import('${other.url}/module.js');\nthrow new Error(m.secret);\n`, 2],
+        [
+          `export default function raster(f) {}\nconst m = await import('${other.url}/module.js');\nthrow new Error(m.secret);\n`,
+          2,
+        ],
       ] as const) {
         const r: any = await page.evaluate((s) => (window as any).easel.student.setCode('raster', s), stage);
         expect(r.ok).toBe(false);

@@ -33,7 +33,8 @@ async function covered(page: Page): Promise<number> {
   return page.evaluate(async (bg) => {
     const { rgba } = await window.easel.pixels();
     let n = 0;
-    for (let i = 0; i < rgba.length; i += 4) if (rgba[i] !== bg[0] || rgba[i + 1] !== bg[1] || rgba[i + 2] !== bg[2]) n++;
+    for (let i = 0; i < rgba.length; i += 4)
+      if (rgba[i] !== bg[0] || rgba[i + 1] !== bg[1] || rgba[i + 2] !== bg[2]) n++;
     return n;
   }, BACKGROUND);
 }
@@ -44,7 +45,10 @@ async function framesArrive(page: Page, count = 5, timeout = 5000): Promise<void
 }
 
 for (const model of ['teapot', 'bunny']) {
-  test(`a JavaScript half-space raster stage matches the reference to the pixel: ${model}, flat`, async ({ page, pageErrors }) => {
+  test(`a JavaScript half-space raster stage matches the reference to the pixel: ${model}, flat`, async ({
+    page,
+    pageErrors,
+  }) => {
     await start(page);
     await page.evaluate((m) => window.easel.load(m), model);
     await page.evaluate(() => window.easel.set({ shading: 'flat', zbuffer: true, cull: true, raster: 'halfspace' }));
@@ -53,7 +57,13 @@ for (const model of ['teapot', 'bunny']) {
     expect(await page.evaluate(() => window.easel.student.active())).toEqual(['raster']);
     const c = await page.evaluate(async () => {
       const p = await window.easel.student.compare();
-      return { differing: p.differing, width: p.width, height: p.height, stages: Object.keys(p.referenceStages), heat: p.heat.width };
+      return {
+        differing: p.differing,
+        width: p.width,
+        height: p.height,
+        stages: Object.keys(p.referenceStages),
+        heat: p.heat.width,
+      };
     });
     expect(c.width).toBe(400);
     expect(c.heat).toBe(400);
@@ -88,7 +98,10 @@ test('a syntax error is reported at its line, and nothing runs', async ({ page }
   expect(thrown.error?.message).toMatch(/RangeError/);
 });
 
-test('a stage that throws at frame 10: the error at its line, the picture goes on with the reference', async ({ page, pageErrors }) => {
+test('a stage that throws at frame 10: the error at its line, the picture goes on with the reference', async ({
+  page,
+  pageErrors,
+}) => {
   await start(page);
   await page.evaluate(() => window.easel.load('teapot'));
   const lines = HALFSPACE.split('\n');
@@ -99,31 +112,54 @@ test('a stage that throws at frame 10: the error at its line, the picture goes o
   expect(result).toEqual({ ok: true });
   await page.waitForFunction(() => (window as any).__events.length > 0, undefined, { timeout: 10_000 });
   const [e] = await events(page);
-  expect(e).toMatchObject({ type: 'stage-error', stage: 'raster', kind: 'runtime', error: { message: 'boom', line: throwLine, column: 25 } }); // V8 points at the 'new'
+  expect(e).toMatchObject({
+    type: 'stage-error',
+    stage: 'raster',
+    kind: 'runtime',
+    error: { message: 'boom', line: throwLine, column: 25 },
+  }); // V8 points at the 'new'
   expect(await page.evaluate(() => window.easel.student.active())).toEqual([]);
   await framesArrive(page, 10);
   expect(await covered(page)).toBeGreaterThan(0.02 * 400 * 300);
   expect(pageErrors).toEqual([]);
 });
 
-test("an error in the helpers module is reported there, at its line", async ({ page }) => {
+test('an error in the helpers module is reported there, at its line', async ({ page }) => {
   await start(page);
-  const helpers = 'export function fill(frame, n) {\n  if (n === 3) throw new Error("helper failed");\n  frame.color.fill(0xff00ff00);\n}\n';
-  const stage = "import { fill } from './helpers.js';\nlet n = 0;\nexport default function raster(frame) {\n  fill(frame, ++n);\n}\n";
+  const helpers =
+    'export function fill(frame, n) {\n  if (n === 3) throw new Error("helper failed");\n  frame.color.fill(0xff00ff00);\n}\n';
+  const stage =
+    "import { fill } from './helpers.js';\nlet n = 0;\nexport default function raster(frame) {\n  fill(frame, ++n);\n}\n";
   expect(await page.evaluate((h) => window.easel.student.setCode('helpers', h), helpers)).toEqual({ ok: true });
   expect(await page.evaluate((s) => window.easel.student.setCode('raster', s), stage)).toEqual({ ok: true });
   expect(await page.evaluate(() => window.easel.student.getCode('helpers'))).toBe(helpers);
   await page.waitForFunction(() => (window as any).__events.length > 0, undefined, { timeout: 10_000 });
   const [e] = await events(page);
-  expect(e).toMatchObject({ type: 'stage-error', stage: 'raster', kind: 'runtime', error: { message: 'helper failed', line: 2, column: 22, module: 'helpers' } });
+  expect(e).toMatchObject({
+    type: 'stage-error',
+    stage: 'raster',
+    kind: 'runtime',
+    error: { message: 'helper failed', line: 2, column: 22, module: 'helpers' },
+  });
 });
 
 for (const server of ['dev', 'static'] as const) {
-  test(`an import the helpers do not have is named as the student wrote it (${server} server)`, async ({ page, devURL, staticURL }) => {
+  test(`an import the helpers do not have is named as the student wrote it (${server} server)`, async ({
+    page,
+    devURL,
+    staticURL,
+  }) => {
     await start(page, server === 'dev' ? `${devURL}/` : `${staticURL}/`);
-    expect(await page.evaluate(() => window.easel.student.setCode('helpers', 'export const a = 1;\n'))).toEqual({ ok: true });
+    expect(await page.evaluate(() => window.easel.student.setCode('helpers', 'export const a = 1;\n'))).toEqual({
+      ok: true,
+    });
     // The panel's parser accepts this; the render thread's import refuses it.
-    const r: any = await page.evaluate(() => window.easel.student.setCode('raster', "import { nothere } from './helpers.js';\nexport default () => nothere;\n"));
+    const r: any = await page.evaluate(() =>
+      window.easel.student.setCode(
+        'raster',
+        "import { nothere } from './helpers.js';\nexport default () => nothere;\n",
+      ),
+    );
     expect(r.ok).toBe(false);
     expect(r.error.message).toMatch(/nothere/);
     expect(r.error.message).toContain("'./helpers.js'");
@@ -136,26 +172,45 @@ test('the contract check names the stream and the element', async ({ page }) => 
   await start(page);
   await page.evaluate(() => window.easel.load('cube'));
   // NaN positions out of a world stage.
-  await page.evaluate(() => window.easel.student.setCode('world', 'export default function world(f) {\n  f.positions[3 * 5 + 1] = NaN;\n}\n'));
+  await page.evaluate(() =>
+    window.easel.student.setCode('world', 'export default function world(f) {\n  f.positions[3 * 5 + 1] = NaN;\n}\n'),
+  );
   await page.waitForFunction(() => (window as any).__events.length >= 1);
   // A triangle past the end of the list out of a view stage.
   await page.evaluate(() =>
-    window.easel.student.setCode('view', 'export default function view(f) {\n  f.setVisibleCount(1);\n  f.visible[0] = 1000000;\n}\n'),
+    window.easel.student.setCode(
+      'view',
+      'export default function view(f) {\n  f.setVisibleCount(1);\n  f.visible[0] = 1000000;\n}\n',
+    ),
   );
   await page.waitForFunction(() => (window as any).__events.length >= 2);
   const [nan, past] = await events(page);
   expect(nan).toMatchObject({ type: 'stage-error', stage: 'world', kind: 'contract' });
-  expect(nan.error.message).toBe('after the world stage: position[16] is NaN (vertex 5, y); every value must be a finite number');
+  expect(nan.error.message).toBe(
+    'after the world stage: position[16] is NaN (vertex 5, y); every value must be a finite number',
+  );
   expect(past).toMatchObject({ type: 'stage-error', stage: 'view', kind: 'contract' });
   expect(past.error.message).toMatch(/^after the view stage: visible\[0\] = 1000000 is past the last triangle/);
   // Writes outside the framebuffer through setPixel.
-  await page.evaluate(() => window.easel.student.setCode('raster', 'export default function raster(f) {\n  f.setPixel(f.width, 0, 0xffffffff);\n}\n'));
+  await page.evaluate(() =>
+    window.easel.student.setCode(
+      'raster',
+      'export default function raster(f) {\n  f.setPixel(f.width, 0, 0xffffffff);\n}\n',
+    ),
+  );
   await page.waitForFunction(() => (window as any).__events.length >= 3);
   const outside = (await events(page))[2];
-  expect(outside.error.message).toBe('after the raster stage: setPixel(400, 0) is outside the 400x300 framebuffer; x must be a whole number from 0 to 399 and y from 0 to 299');
+  expect(outside.error.message).toBe(
+    'after the raster stage: setPixel(400, 0) is outside the 400x300 framebuffer; x must be a whole number from 0 to 399 and y from 0 to 299',
+  );
   // With the check off, the same broken stage runs on (a speed run is the student's risk).
   await page.evaluate(() => window.easel.student.setContractCheck(false));
-  await page.evaluate(() => window.easel.student.setCode('raster', 'export default function raster(f) {\n  f.setPixel(f.width, 0, 0xffffffff);\n}\n'));
+  await page.evaluate(() =>
+    window.easel.student.setCode(
+      'raster',
+      'export default function raster(f) {\n  f.setPixel(f.width, 0, 0xffffffff);\n}\n',
+    ),
+  );
   await framesArrive(page, 10);
   expect(await page.evaluate(() => window.easel.student.active())).toEqual(['raster']);
   expect((await events(page)).length).toBe(3);
@@ -166,7 +221,9 @@ test("an endless loop in a module's top level: setCode fails, the thread restart
   await start(page);
   await page.evaluate(() => window.easel.load('teapot'));
   const started = Date.now();
-  const result: any = await page.evaluate(() => window.easel.student.setCode('raster', 'while (true) {}\nexport default function raster(frame) {}\n'));
+  const result: any = await page.evaluate(() =>
+    window.easel.student.setCode('raster', 'while (true) {}\nexport default function raster(frame) {}\n'),
+  );
   expect(Date.now() - started).toBeLessThan(4000);
   expect(result.ok).toBe(false);
   expect(result.error.message).toMatch(/restarted/);
@@ -190,8 +247,14 @@ test('after a runaway the new thread draws the very same picture, twice over', a
     });
   const before = await fingerprint();
   for (let round = 1; round <= 2; round++) {
-    await page.evaluate(() => window.easel.student.setCode('world', 'export default function world(f) {\n  for (;;) {}\n}\n'));
-    await page.waitForFunction((n) => (window as any).__events.filter((e: any) => e.type === 'runaway').length >= n, round, { timeout: 5000 });
+    await page.evaluate(() =>
+      window.easel.student.setCode('world', 'export default function world(f) {\n  for (;;) {}\n}\n'),
+    );
+    await page.waitForFunction(
+      (n) => (window as any).__events.filter((e: any) => e.type === 'runaway').length >= n,
+      round,
+      { timeout: 5000 },
+    );
     await framesArrive(page);
     expect(await fingerprint()).toBe(before);
   }
@@ -200,7 +263,11 @@ test('after a runaway the new thread draws the very same picture, twice over', a
 });
 
 for (const server of ['dev', 'static'] as const) {
-  test(`an endless loop: the page answers, the thread restarts, the picture is back within 3 s (${server} server)`, async ({ page, devURL, staticURL }) => {
+  test(`an endless loop: the page answers, the thread restarts, the picture is back within 3 s (${server} server)`, async ({
+    page,
+    devURL,
+    staticURL,
+  }) => {
     await start(page, server === 'dev' ? `${devURL}/` : `${staticURL}/`);
     const path = await page.evaluate(() => window.easel.stats().path);
     expect(path).toBe(server === 'dev' ? 'shared' : 'transfer');
@@ -230,7 +297,10 @@ for (const server of ['dev', 'static'] as const) {
       (start) =>
         new Promise<{ event: any; backAt: number }>((resolve, reject) => {
           const w = window as any;
-          const done = setTimeout(() => reject(new Error(`no frames within 5 s; events: ${JSON.stringify(w.__events)}`)), 5000);
+          const done = setTimeout(
+            () => reject(new Error(`no frames within 5 s; events: ${JSON.stringify(w.__events)}`)),
+            5000,
+          );
           const poll = () => {
             const event = w.__events.find((e: any) => e.type === 'runaway');
             if (!event) return void setTimeout(poll, 20);
@@ -249,7 +319,9 @@ for (const server of ['dev', 'static'] as const) {
     );
     expect(back.event).toMatchObject({ type: 'runaway', stage: 'raster' });
     expect(back.event.ms).toBeGreaterThanOrEqual(2000);
-    console.log(`${server}: runaway reported after ${back.event.ms} ms of the stage; frames back ${Math.round(back.backAt)} ms after the hang began`);
+    console.log(
+      `${server}: runaway reported after ${back.event.ms} ms of the stage; frames back ${Math.round(back.backAt)} ms after the hang began`,
+    );
     expect(back.backAt).toBeLessThan(3000);
     // The restarted thread shows the same scene, with the shading picked during the hang.
     expect(await covered(page)).toBeGreaterThan(0.02 * 400 * 300);

@@ -59,16 +59,37 @@ test.describe('the WebGL2 baseline', () => {
     const counts = await page.evaluate(async () => {
       // A fan in an orthographic camera of 1 unit a pixel, its centre off the pixel grid
       // (a loaded mesh is centred on the origin).
-      const n = 200, positions = [31.37, 30.81, 0], indices: number[] = [];
-      for (let k = 0; k < n; k++) positions.push(31.37 + 27.3 * Math.cos((2 * Math.PI * k) / n), 30.81 + 27.3 * Math.sin((2 * Math.PI * k) / n), 0);
+      const n = 200,
+        positions = [31.37, 30.81, 0],
+        indices: number[] = [];
+      for (let k = 0; k < n; k++)
+        positions.push(
+          31.37 + 27.3 * Math.cos((2 * Math.PI * k) / n),
+          30.81 + 27.3 * Math.sin((2 * Math.PI * k) / n),
+          0,
+        );
       for (let k = 0; k < n; k++) indices.push(0, 1 + k, 1 + ((k + 1) % n));
       await window.easel.loadMesh({ positions: new Float32Array(positions), indices: new Uint32Array(indices) });
-      window.easel.set({ width: 64, height: 64, raster: 'webgl2', shading: 'flat', debug: 'overdraw', cull: false,
-        camera: { eye: [0.37, -0.19, 10], target: [0.37, -0.19, 0], projection: 'orthographic', orthoHeight: 64, near: 1, far: 20 } as any });
+      window.easel.set({
+        width: 64,
+        height: 64,
+        raster: 'webgl2',
+        shading: 'flat',
+        debug: 'overdraw',
+        cull: false,
+        camera: {
+          eye: [0.37, -0.19, 10],
+          target: [0.37, -0.19, 0],
+          projection: 'orthographic',
+          orthoHeight: 64,
+          near: 1,
+          far: 20,
+        } as any,
+      });
       await window.easel.frame();
       const { counts } = await window.easel.overdraw();
       const histogram = [0, 0, 0];
-      counts.forEach((c) => histogram[Math.min(c, 2)]++);
+      for (const c of counts) histogram[Math.min(c, 2)]++;
       return histogram;
     });
     expect(counts[1]).toBeGreaterThan(2200); // about pi * 27.3^2 = 2,341 pixels
@@ -76,7 +97,14 @@ test.describe('the WebGL2 baseline', () => {
     // A closed sphere without culling: front and back, two fragments a pixel.
     const layers = await page.evaluate(async () => {
       await window.easel.load('sphere');
-      window.easel.set({ width: 160, height: 120, raster: 'webgl2', debug: 'overdraw', cull: false, camera: { eye: [0.1, 0.2, 3.1], target: [0, 0, 0] } });
+      window.easel.set({
+        width: 160,
+        height: 120,
+        raster: 'webgl2',
+        debug: 'overdraw',
+        cull: false,
+        camera: { eye: [0.1, 0.2, 3.1], target: [0, 0, 0] },
+      });
       await window.easel.frame();
       const { counts } = await window.easel.overdraw();
       return [...new Set(counts)].sort();

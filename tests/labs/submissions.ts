@@ -1,13 +1,16 @@
 // The graders' own test material, per lab in tests/labs/<nn>/:
 //   solution.js   a correct stage, written as a student would write it
-//   wrong-*.js    a seeded bug: the solution with a passage or two changed, and
-//                 the check that must catch it:
-//                   export const caughtBy = 'rotate-y';
+//   wrong-*.js    a seeded bug: the solution with a passage or two changed:
 //                   export const changes = [[`passage of solution.js`, `what it becomes`]];
 //   right-*.js    another correct answer, written otherwise (another loop order, the
 //                 other textbook form of an algorithm), which every check must pass:
 //                   export const differs = 'how it is written otherwise';
 //                   export const changes = [...];
+//   requirements.md  every behaviour the lab's instructions require, as a table:
+//                   | requirement | checks | seeded bugs |
+//                 each row names (in backticks) the checks that exercise it and the
+//                 seeded bugs that break it alone; every bug must fail every check
+//                 of its row.
 // A bug or another answer is a change to the solution rather than a second copy of
 // it, so each differs from the solution by exactly what it is about.
 import fs from 'node:fs';
@@ -18,8 +21,27 @@ export const labsDir = path.dirname(fileURLToPath(import.meta.url));
 
 export interface SeededBug {
   name: string;
-  caughtBy: string;
+  /** The checks of its requirement, each of which must fail it. */
+  caughtBy: string[];
   source: string;
+}
+
+export interface Requirement {
+  requirement: string;
+  checks: string[];
+  bugs: string[];
+}
+
+/** The rows of the lab's requirements.md. */
+export function requirements(lab: number): Requirement[] {
+  const file = path.join(labsDir, pad(lab), 'requirements.md');
+  const rows = fs.readFileSync(file, 'utf8').split('\n').filter((line) => line.startsWith('|')).slice(2);
+  const named = (cell: string) => [...cell.matchAll(/`([^`]+)`/g)].map((m) => m[1]);
+  return rows.map((line, i) => {
+    const cells = line.split('|').slice(1, -1);
+    if (cells.length !== 3) throw new Error(`${file}, row ${i + 1}: a row has three cells (requirement | checks | seeded bugs)`);
+    return { requirement: cells[0].trim(), checks: named(cells[1]), bugs: named(cells[2]) };
+  });
 }
 
 export function solution(lab: number): string {
@@ -28,7 +50,12 @@ export function solution(lab: number): string {
 
 /** Every seeded bug of a lab, applied to its solution. */
 export async function seededBugs(lab: number): Promise<SeededBug[]> {
-  return (await variants(lab, 'wrong')).map(({ name, exports, source }) => ({ name, caughtBy: exports.caughtBy as string, source }));
+  const rows = requirements(lab);
+  return (await variants(lab, 'wrong')).map(({ name, source }) => {
+    const row = rows.find((r) => r.bugs.includes(name));
+    if (!row) throw new Error(`tests/labs/${pad(lab)}/${name}.js is in no row of requirements.md`);
+    return { name, caughtBy: row.checks, source };
+  });
 }
 
 /** Every other correct answer of a lab, applied to its solution. */
@@ -63,6 +90,19 @@ async function variants(lab: number, kind: 'wrong' | 'right') {
       return { name: file.replace(/\.js$/, ''), exports, source };
     }),
   );
+}
+
+/** The labs the site has, by their folders in web/src/labs/ (NN-name, the name the lab's key). */
+export function labFolders(): { number: number; key: string }[] {
+  const dir = path.join(labsDir, '../../web/src/labs');
+  return fs.readdirSync(dir).filter((d) => /^\d\d-/.test(d)).sort().map((key) => ({ number: parseInt(key, 10), key }));
+}
+
+/** The stage a lab's solution is, by the name of its default export (export default function raster). */
+export function solutionStage(lab: number): string {
+  const name = /export default function (\w+)/.exec(solution(lab))?.[1];
+  if (!name) throw new Error(`tests/labs/${pad(lab)}/solution.js has no export default function <stage>`);
+  return name;
 }
 
 /** The labs that have grader tests here. */

@@ -5,7 +5,12 @@ import { DRAGONS, ladder, row } from './bench-rows';
 
 describe('fitLine', () => {
   test('goes through points on a line', () => {
-    const line = fitLine([[0, 2], [1, 5], [4, 14], [10, 32]]);
+    const line = fitLine([
+      [0, 2],
+      [1, 5],
+      [4, 14],
+      [10, 32],
+    ]);
     expect(line!.slope).toBeCloseTo(3, 12);
     expect(line!.intercept).toBeCloseTo(2, 12);
   });
@@ -13,14 +18,24 @@ describe('fitLine', () => {
   test('is the least-squares line of scattered points', () => {
     // By hand: the means are (1.5, 1.5), Sxx = 5 and Sxy = 3, so the slope is 3/5
     // and the intercept 1.5 - 0.6 × 1.5.
-    const line = fitLine([[0, 1], [1, 0], [2, 3], [3, 2]]);
+    const line = fitLine([
+      [0, 1],
+      [1, 0],
+      [2, 3],
+      [3, 2],
+    ]);
     expect(line!.slope).toBeCloseTo(0.6, 12);
     expect(line!.intercept).toBeCloseTo(0.6, 12);
   });
 
   test('needs two distinct x', () => {
     expect(fitLine([[1, 1]])).toBeNull();
-    expect(fitLine([[2, 1], [2, 3]])).toBeNull();
+    expect(
+      fitLine([
+        [2, 1],
+        [2, 3],
+      ]),
+    ).toBeNull();
   });
 });
 
@@ -36,7 +51,16 @@ test('ladderOf knows the dragon ladder and the teapot tessellations, and nothing
 describe('costFits', () => {
   const rows = [
     ...ladder('easel:halfspace', DRAGONS, 4, 0.00008),
-    ...ladder('easel:halfspace', [['teapot', 2256], ['teapot-12', 9120], ['teapot-24', 36672]], 1, 0.0002),
+    ...ladder(
+      'easel:halfspace',
+      [
+        ['teapot', 2256],
+        ['teapot-12', 9120],
+        ['teapot-24', 36672],
+      ],
+      1,
+      0.0002,
+    ),
     ...ladder('webgl2', DRAGONS, 10, 0.0007),
     // Not on a ladder, or not in Gouraud: left out of every fit.
     row({ model: 'bunny', renderer: 'easel:halfspace', triangles: 69451, medianMs: 500 }),
@@ -45,7 +69,11 @@ describe('costFits', () => {
 
   test('gives the slope in microseconds per thousand triangles, per renderer and ladder', () => {
     const fits = costFits(rows);
-    expect(fits.map((f) => `${f.renderer} ${f.ladder}`)).toEqual(['easel:halfspace dragon', 'easel:halfspace teapot', 'webgl2 dragon']);
+    expect(fits.map((f) => `${f.renderer} ${f.ladder}`)).toEqual([
+      'easel:halfspace dragon',
+      'easel:halfspace teapot',
+      'webgl2 dragon',
+    ]);
     const [dragon, teapot, webgl2] = fits;
     expect(dragon.usPerKTriangles).toBeCloseTo(80, 6);
     expect(dragon.interceptMs).toBeCloseTo(4, 6);

@@ -66,7 +66,16 @@ describe('measureRow', () => {
     const row = await measureRow(spec());
     // The probe's 4 ms a frame: 25 frames fill 100 ms.
     expect(log).toEqual(['load teapot', 'set gouraud dda', 'bench 2', 'bench 25', 'error']);
-    expect(row).toMatchObject({ model: 'teapot', triangles: 2256, mode: 'gouraud', renderer: 'easel:dda', medianMs: 4, fps: 250, frames: 25, heapBytes: 2 ** 26 });
+    expect(row).toMatchObject({
+      model: 'teapot',
+      triangles: 2256,
+      mode: 'gouraud',
+      renderer: 'easel:dda',
+      medianMs: 4,
+      fps: 250,
+      frames: 25,
+      heapBytes: 2 ** 26,
+    });
     expect(row.error).toEqual({ coverage: 0.001, maxDiff: 5, meanDiff: 0.1, psnr: 40 });
     expect(row.depthOrder).toBeNull(); // -1: this renderer cannot say which triangle won
     expect(row.versusWebgl2).toBeNull();
@@ -111,7 +120,12 @@ describe('measureRow', () => {
   test('gives equal pictures an infinite PSNR, and WebGL2 no figures against itself', async () => {
     const same = picture(BG, [1, 2, 3], BG, BG);
     standIn({ halfspace: same, webgl2: same });
-    expect((await measureRow(spec({ renderer: 'easel:halfspace', versusWebgl2: true }))).versusWebgl2).toEqual({ coverage: 0, maxDiff: 0, meanDiff: 0, psnr: Infinity });
+    expect((await measureRow(spec({ renderer: 'easel:halfspace', versusWebgl2: true }))).versusWebgl2).toEqual({
+      coverage: 0,
+      maxDiff: 0,
+      meanDiff: 0,
+      psnr: Infinity,
+    });
     const log = standIn({ webgl2: same });
     expect((await measureRow(spec({ renderer: 'webgl2', versusWebgl2: true }))).versusWebgl2).toBeNull();
     expect(log.filter((l) => l.startsWith('set'))).toEqual(['set gouraud webgl2']);
@@ -123,7 +137,12 @@ describe('plans', () => {
   const renderers = ['easel:halfspace', 'easel:dda', 'canvas2d', 'webgl2'];
 
   test('name the renderers: the pipeline variants, then the browser APIs', () => {
-    expect(rendererNames(['dda', 'halfspace', 'webgl2', 'canvas2d'])).toEqual(['easel:dda', 'easel:halfspace', 'canvas2d', 'webgl2']);
+    expect(rendererNames(['dda', 'halfspace', 'webgl2', 'canvas2d'])).toEqual([
+      'easel:dda',
+      'easel:halfspace',
+      'canvas2d',
+      'webgl2',
+    ]);
   });
 
   test('load each model once, on its first row', () => {
@@ -137,7 +156,11 @@ describe('plans', () => {
   test('cover every renderer on the models of the paper, and the whole dragon in the full set', () => {
     const { rows } = planRows(PLANS.full, { renderers, models });
     for (const model of ['teapot', 'spot', 'bunny', 'dragon']) {
-      for (const renderer of renderers) expect(rows.some((r) => r.model === model && r.renderer === renderer && r.mode === 'gouraud'), `${model} ${renderer}`).toBe(true);
+      for (const renderer of renderers)
+        expect(
+          rows.some((r) => r.model === model && r.renderer === renderer && r.mode === 'gouraud'),
+          `${model} ${renderer}`,
+        ).toBe(true);
     }
     expect(rows.filter((r) => r.mode === 'textured').map((r) => r.model)).toEqual(renderers.map(() => 'spot'));
   });

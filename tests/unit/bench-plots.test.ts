@@ -4,15 +4,38 @@ import { speedErrorPlot, speedErrorRows, timeTrianglesPlot } from '../../web/src
 import { logAxis, place, tickLabel } from '../../web/src/ui/benchmarks/svg.js';
 import { DRAGONS, ladder, row } from './bench-rows';
 
-const points = (svg: string) => [...svg.matchAll(/<(circle|rect) class="bp-point"[^>]*data-renderer="([^"]*)" data-model="([^"]*)"/g)].map((m) => `${m[2]} ${m[3]} ${m[1]}`);
+const points = (svg: string) =>
+  [...svg.matchAll(/<(circle|rect) class="bp-point"[^>]*data-renderer="([^"]*)" data-model="([^"]*)"/g)].map(
+    (m) => `${m[2]} ${m[3]} ${m[1]}`,
+  );
 
 describe('speed against error', () => {
   const rows = [
-    row({ model: 'teapot', renderer: 'easel:halfspace', fps: 400, error: { coverage: 0, maxDiff: 1, meanDiff: 1e-4, psnr: 90 } }),
-    row({ model: 'teapot', renderer: 'canvas2d', fps: 150, error: { coverage: 0.002, maxDiff: 90, meanDiff: 1.4, psnr: 33 } }),
-    row({ model: 'bunny', renderer: 'webgl2', fps: 15, error: { coverage: 4e-5, maxDiff: 100, meanDiff: 0.014, psnr: null } }),
+    row({
+      model: 'teapot',
+      renderer: 'easel:halfspace',
+      fps: 400,
+      error: { coverage: 0, maxDiff: 1, meanDiff: 1e-4, psnr: 90 },
+    }),
+    row({
+      model: 'teapot',
+      renderer: 'canvas2d',
+      fps: 150,
+      error: { coverage: 0.002, maxDiff: 90, meanDiff: 1.4, psnr: 33 },
+    }),
+    row({
+      model: 'bunny',
+      renderer: 'webgl2',
+      fps: 15,
+      error: { coverage: 4e-5, maxDiff: 100, meanDiff: 0.014, psnr: null },
+    }),
     // An exact picture: drawn at the floor of the log axis.
-    row({ model: 'spot', renderer: 'easel:dda', fps: 450, error: { coverage: 0, maxDiff: 0, meanDiff: 0, psnr: null } }),
+    row({
+      model: 'spot',
+      renderer: 'easel:dda',
+      fps: 450,
+      error: { coverage: 0, maxDiff: 0, meanDiff: 0, psnr: null },
+    }),
     // Not shown: another mode, no reference (wireframe), a tessellated teapot.
     row({ model: 'teapot', renderer: 'easel:halfspace', mode: 'phong' }),
     row({ model: 'teapot', renderer: 'easel:halfspace', mode: 'wireframe', error: null }),
@@ -21,7 +44,12 @@ describe('speed against error', () => {
 
   test('has one point per renderer and model, in Gouraud', () => {
     const svg = speedErrorPlot(rows);
-    expect(points(svg)).toEqual(['easel:halfspace teapot circle', 'canvas2d teapot circle', 'webgl2 bunny circle', 'easel:dda spot circle']);
+    expect(points(svg)).toEqual([
+      'easel:halfspace teapot circle',
+      'canvas2d teapot circle',
+      'webgl2 bunny circle',
+      'easel:dda spot circle',
+    ]);
     expect(speedErrorRows(rows)).toHaveLength(4);
   });
 
@@ -31,14 +59,17 @@ describe('speed against error', () => {
     expect(svg.trimEnd().endsWith('</svg>')).toBe(true);
     expect(svg).toContain('mean colour difference from the exact reference');
     expect(svg).toContain('frames per second (log)');
-    for (const renderer of ['easel:halfspace', 'canvas2d', 'webgl2', 'easel:dda']) expect(svg).toContain(`>${renderer}</text>`);
+    for (const renderer of ['easel:halfspace', 'canvas2d', 'webgl2', 'easel:dda'])
+      expect(svg).toContain(`>${renderer}</text>`);
     expect(svg).toContain('>≤10⁻⁶</text>'); // the exact picture sits at the floor
   });
 
   test('puts faster higher and closer further left', () => {
     const svg = speedErrorPlot(rows);
     const at = (model: string) => {
-      const m = new RegExp(`cx="([\\d.]+)" cy="([\\d.]+)"[^>]*><title>[^<]*${model}`).exec(svg.replace(/ data-[a-z]+="[^"]*"/g, ''));
+      const m = new RegExp(`cx="([\\d.]+)" cy="([\\d.]+)"[^>]*><title>[^<]*${model}`).exec(
+        svg.replace(/ data-[a-z]+="[^"]*"/g, ''),
+      );
       return m ? [Number(m[1]), Number(m[2])] : null;
     };
     const halfspace = at('easel:halfspace, teapot')!;
@@ -48,14 +79,24 @@ describe('speed against error', () => {
   });
 
   test('escapes what it writes', () => {
-    expect(speedErrorPlot([row({ model: '<mine & yours>', renderer: 'easel:halfspace' })])).toContain('&lt;mine &amp; yours&gt;');
+    expect(speedErrorPlot([row({ model: '<mine & yours>', renderer: 'easel:halfspace' })])).toContain(
+      '&lt;mine &amp; yours&gt;',
+    );
   });
 });
 
 describe('frame time against triangles', () => {
   const rows = [
     ...ladder('easel:halfspace', DRAGONS, 4, 0.00008),
-    ...ladder('easel:halfspace', [['teapot', 2256], ['teapot-24', 36672]], 1, 0.0002),
+    ...ladder(
+      'easel:halfspace',
+      [
+        ['teapot', 2256],
+        ['teapot-24', 36672],
+      ],
+      1,
+      0.0002,
+    ),
     ...ladder('canvas2d', DRAGONS, 6, 0.001),
     row({ model: 'bunny', renderer: 'canvas2d', triangles: 69451 }),
   ];
@@ -63,7 +104,10 @@ describe('frame time against triangles', () => {
   test('has one point per ladder row, squares for the teapot, and a fitted line per renderer and ladder', () => {
     const svg = timeTrianglesPlot(rows);
     expect(points(svg)).toHaveLength(DRAGONS.length * 2 + 2);
-    expect(points(svg).filter((p) => p.endsWith('rect'))).toEqual(['easel:halfspace teapot rect', 'easel:halfspace teapot-24 rect']);
+    expect(points(svg).filter((p) => p.endsWith('rect'))).toEqual([
+      'easel:halfspace teapot rect',
+      'easel:halfspace teapot-24 rect',
+    ]);
     expect(svg.match(/<polyline class="bp-fit"/g)).toHaveLength(3);
     expect(svg).toContain('easel:halfspace, dragon: 80.0 µs per 1,000 triangles');
   });

@@ -7,15 +7,36 @@ import { DRAGONS, ladder, row } from './bench-rows';
 
 const rows = [
   row({ model: 'teapot', triangles: 2256, renderer: 'easel:halfspace', fps: 417.5 }),
-  row({ model: 'teapot', triangles: 2256, renderer: 'webgl2', fps: 111.2, error: { coverage: 5e-5, maxDiff: 116, meanDiff: 0.0104, psnr: 54.2 } }),
-  row({ model: 'spot', triangles: 5856, renderer: 'easel:halfspace', fps: 433.1, error: { coverage: 0, maxDiff: 0, meanDiff: 0, psnr: null } }),
-  row({ model: 'teapot', triangles: 2256, renderer: 'easel:halfspace', mode: 'wireframe', error: null, depthOrder: null,
-        versusWebgl2: { coverage: 0.0125, maxDiff: 200, meanDiff: 0.5, psnr: 30 }, streams: ['position', 'color'] }),
+  row({
+    model: 'teapot',
+    triangles: 2256,
+    renderer: 'webgl2',
+    fps: 111.2,
+    error: { coverage: 5e-5, maxDiff: 116, meanDiff: 0.0104, psnr: 54.2 },
+  }),
+  row({
+    model: 'spot',
+    triangles: 5856,
+    renderer: 'easel:halfspace',
+    fps: 433.1,
+    error: { coverage: 0, maxDiff: 0, meanDiff: 0, psnr: null },
+  }),
+  row({
+    model: 'teapot',
+    triangles: 2256,
+    renderer: 'easel:halfspace',
+    mode: 'wireframe',
+    error: null,
+    depthOrder: null,
+    versusWebgl2: { coverage: 0.0125, maxDiff: 200, meanDiff: 0.5, psnr: 30 },
+    streams: ['position', 'color'],
+  }),
   ...ladder('easel:halfspace', DRAGONS, 4, 0.00008),
 ];
 
 const result: BenchResult = {
-  browser: 'Mozilla/5.0 (X11; Linux x86_64) AppleWebKit/537.36 (KHTML, like Gecko) HeadlessChrome/156.0.0.0 Safari/537.36',
+  browser:
+    'Mozilla/5.0 (X11; Linux x86_64) AppleWebKit/537.36 (KHTML, like Gecko) HeadlessChrome/156.0.0.0 Safari/537.36',
   browserVersion: '156.0.8078.73',
   cores: 2,
   commit: '0123456789abcdef0123456789abcdef01234567',
@@ -28,10 +49,37 @@ const result: BenchResult = {
   elapsedS: 61.4,
   rows,
   hardCases: [
-    { case: 'closed mesh', raster: 'halfspace', invariant: 'every covered pixel exactly once', holds: true, doubleHits: 0, psnr: null },
-    { case: 'far off screen', raster: 'dda', invariant: 'covers what the oracle covers', holds: false, coverage: 0.00123456, note: 'x | y' },
-    { case: 'closed mesh', raster: 'dda', invariant: 'every covered pixel exactly once', holds: true, doubleHits: 0, psnr: Infinity },
-    { case: 'closed mesh', raster: 'canvas2d', invariant: 'every covered pixel exactly once', holds: null, coverage: 0 },
+    {
+      case: 'closed mesh',
+      raster: 'halfspace',
+      invariant: 'every covered pixel exactly once',
+      holds: true,
+      doubleHits: 0,
+      psnr: null,
+    },
+    {
+      case: 'far off screen',
+      raster: 'dda',
+      invariant: 'covers what the oracle covers',
+      holds: false,
+      coverage: 0.00123456,
+      note: 'x | y',
+    },
+    {
+      case: 'closed mesh',
+      raster: 'dda',
+      invariant: 'every covered pixel exactly once',
+      holds: true,
+      doubleHits: 0,
+      psnr: Infinity,
+    },
+    {
+      case: 'closed mesh',
+      raster: 'canvas2d',
+      invariant: 'every covered pixel exactly once',
+      holds: null,
+      coverage: 0,
+    },
   ],
   missing: ['bunny'],
   failures: [{ what: 'dragon, gouraud, canvas2d', message: 'the page crashed' }],
@@ -49,7 +97,9 @@ describe('the report', () => {
 
   test('says where and how it was measured', () => {
     expect(md.startsWith('# Speed against error\n')).toBe(true);
-    expect(md).toContain('Chromium 156.0.8078.73 (headless) on 2 cores at 800 × 600, cross-origin isolated, commit `0123456`:');
+    expect(md).toContain(
+      'Chromium 156.0.8078.73 (headless) on 2 cores at 800 × 600, cross-origin isolated, commit `0123456`:',
+    );
     expect(markdownReport({ ...result, dirty: true })).toContain('commit `0123456` with uncommitted changes:');
     expect(md).toContain('the quick set (`npm run bench -- --quick`), 8 rows in 61 s');
   });
@@ -62,7 +112,10 @@ describe('the report', () => {
     expect(paper).toContain('| Bunny | 69,451 | — | 11.3 | — | — |');
     expect(paper).toMatch(/\| Dragon \| 871,414 \| 871,414 \| 1\.4 \| [\d.]+ \| — \|/);
     // A bunny of another count is printed as measured, not as the paper's.
-    const other = markdownReport({ ...result, rows: [...rows, row({ model: 'bunny', triangles: 69666, renderer: 'easel:halfspace', fps: 80 })] });
+    const other = markdownReport({
+      ...result,
+      rows: [...rows, row({ model: 'bunny', triangles: 69666, renderer: 'easel:halfspace', fps: 80 })],
+    });
     expect(section(other, 'Table 1')).toContain('| Bunny | 69,451 | 69,666 | 11.3 | 80.0 | — |');
     expect(paper).toContain('2.6 GHz Xeon Mac');
   });
@@ -74,7 +127,9 @@ describe('the report', () => {
     expect(speed).toContain('| teapot | 2,256 | gouraud | 418 | 10.0 | 12.0 | 0% | 1 | 0.010 | 60.0 | 0 | — | — | — |');
     expect(speed).toContain('| spot | 5,856 | gouraud | 433 | 10.0 | 12.0 | 0% | 0 | 0 | ∞ | 0 |');
     // Wireframe: no reference, but the comparison with WebGL2.
-    expect(speed).toContain('| teapot | 2,256 | wireframe | 100 | 10.0 | 12.0 | — | — | — | — | — | 1.3% | 0.50 | 30.0 |');
+    expect(speed).toContain(
+      '| teapot | 2,256 | wireframe | 100 | 10.0 | 12.0 | — | — | — | — | — | 1.3% | 0.50 | 30.0 |',
+    );
   });
 
   test('fits cost against work', () => {
@@ -96,8 +151,12 @@ describe('the report', () => {
     expect(hard).toContain('### halfspace: 1 of 1 hold');
     expect(hard).toContain('| closed mesh | every covered pixel exactly once | holds | doubleHits 0; psnr ∞ |');
     expect(hard).toContain('### dda: 1 of 2 hold');
-    expect(hard.slice(hard.indexOf('### dda'))).toContain('| closed mesh | every covered pixel exactly once | holds | doubleHits 0; psnr ∞ |');
-    expect(hard).toContain('| far off screen | covers what the oracle covers | **fails** | coverage 0.001235; note x \\| y |');
+    expect(hard.slice(hard.indexOf('### dda'))).toContain(
+      '| closed mesh | every covered pixel exactly once | holds | doubleHits 0; psnr ∞ |',
+    );
+    expect(hard).toContain(
+      '| far off screen | covers what the oracle covers | **fails** | coverage 0.001235; note x \\| y |',
+    );
     expect(hard).toContain('### canvas2d: 0 of 1 hold, 1 not measured');
     expect(hard).toContain('| closed mesh | every covered pixel exactly once | not measured | coverage 0 |');
   });

@@ -23,7 +23,12 @@ export function row(fields: Partial<Row> & Pick<Row, 'model' | 'renderer'>): Row
 }
 
 /** A ladder whose frame time is exactly `interceptMs + slope × triangles`. */
-export function ladder(renderer: string, models: Array<[string, number]>, interceptMs: number, msPerTriangle: number): Row[] {
+export function ladder(
+  renderer: string,
+  models: Array<[string, number]>,
+  interceptMs: number,
+  msPerTriangle: number,
+): Row[] {
   return models.map(([model, triangles]) => {
     const medianMs = interceptMs + msPerTriangle * triangles;
     return row({ model, renderer, triangles, medianMs, fps: 1000 / medianMs });

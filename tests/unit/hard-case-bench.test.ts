@@ -7,7 +7,8 @@ describe('the hard cases for the benchmark', () => {
   it("reads a suite's findings: a row for each case and C++ variant, its invariant in words, and whether it held", () => {
     const rows = coreFindings('tests/unit/hard-cases-texture', ['texture']);
     expect(rows.map((r) => `${r.case} ${r.raster}`)).toEqual(
-      ['9 grazing plane', '11 u + 0', '11 u + 10000'].flatMap((c) => [`${c} halfspace`, `${c} dda`]));
+      ['9 grazing plane', '11 u + 0', '11 u + 10000'].flatMap((c) => [`${c} halfspace`, `${c} dda`]),
+    );
     for (const r of rows) {
       expect(r.invariant).toMatch(/\w+ \w+/);
       expect(typeof r.holds).toBe('boolean');
@@ -25,7 +26,8 @@ describe('the hard cases for the benchmark', () => {
       const { positions, indices } = anchored(scene);
       const f32 = Float32Array.from(positions);
       for (let k = 0; k < 3; k++) {
-        let lo = Infinity, hi = -Infinity;
+        let lo = Infinity,
+          hi = -Infinity;
         for (let i = k; i < f32.length; i += 3) (lo = Math.min(lo, f32[i])), (hi = Math.max(hi, f32[i]));
         expect((lo + hi) / 2).toBe(0);
       }
@@ -35,7 +37,16 @@ describe('the hard cases for the benchmark', () => {
 
   it('judges a renderer on what the page measures', () => {
     const fan = PAGE_CASES.find((c) => c.name === '1 fan 1000')!;
-    const exact = { coverage: 0, maxDiff: 0, meanDiff: 0, psnr: Infinity, depthOrder: 0, covered: 2343, pixels: 4096, maxCount: 1 };
+    const exact = {
+      coverage: 0,
+      maxDiff: 0,
+      meanDiff: 0,
+      psnr: Infinity,
+      depthOrder: 0,
+      covered: 2343,
+      pixels: 4096,
+      maxCount: 1,
+    };
     expect(fan.holds(exact)).toBe(true);
     // A renderer that counts no overdraw has not shown each pixel drawn once: not measured.
     expect(fan.holds({ ...exact, maxCount: undefined })).toBeNull();

@@ -9,7 +9,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, expect } from 'vitest';
-import { EaselCore, type Options } from '../../web/src/engine/core';
+import { EaselCore } from '../../web/src/engine/core';
+import type { Options } from '../../web/src/engine/options';
 import type { Scene } from '../../web/src/labs/hard-case-scenes.js';
 import { loadModule } from './module';
 
@@ -47,8 +48,11 @@ export function useHardCases(suite: string): void {
 /** Loads the scene's triangles where they are given (no centring) and sets its target
  * and camera, flat shaded without culling unless `o` says otherwise; draws the reference. */
 export function show(scene: Scene, o: Options = {}) {
-  core.loadMesh({ positions: new Float32Array(scene.points.flat()), indices: new Uint32Array(scene.indices),
-                  uvs: scene.uvs && new Float32Array(scene.uvs.flat()) });
+  core.loadMesh({
+    positions: new Float32Array(scene.points.flat()),
+    indices: new Uint32Array(scene.indices),
+    uvs: scene.uvs && new Float32Array(scene.uvs.flat()),
+  });
   core.setObjectTransform(0, { translate: [0, 0, 0] });
   drawScene({ width: scene.width, height: scene.height, camera: scene.camera, ...o });
 }
@@ -67,15 +71,28 @@ export function measure(raster: Raster) {
   core.render();
   const { rgba } = core.pixels();
   const depth = core.depth();
-  if (depth) expect(depth.every((z) => z >= 0 && z <= 1), `${raster}: depth`).toBe(true);
-  for (let i = 3; i < rgba.length; i += 4) if (rgba[i] !== 255) expect.fail(`${raster}: alpha ${rgba[i]} at pixel ${(i - 3) / 4}`);
-  expect(core.referenceDepth().every((z) => z >= 0 && z <= 1), 'reference depth').toBe(true);
+  if (depth)
+    expect(
+      depth.every((z) => z >= 0 && z <= 1),
+      `${raster}: depth`,
+    ).toBe(true);
+  for (let i = 3; i < rgba.length; i += 4)
+    if (rgba[i] !== 255) expect.fail(`${raster}: alpha ${rgba[i]} at pixel ${(i - 3) / 4}`);
+  expect(
+    core.referenceDepth().every((z) => z >= 0 && z <= 1),
+    'reference depth',
+  ).toBe(true);
   return { error: core.error(), rgba };
 }
 
 /** The error figures every row shows. */
 export function errorFigures(e: Measured['error']): Figures {
-  return { coverage: Number(e.coverage.toFixed(5)), maxDiff: e.maxDiff, psnr: Number(e.psnr.toFixed(1)), depthOrder: e.depthOrder };
+  return {
+    coverage: Number(e.coverage.toFixed(5)),
+    maxDiff: e.maxDiff,
+    psnr: Number(e.psnr.toFixed(1)),
+    depthOrder: e.depthOrder,
+  };
 }
 
 /** Whether `check` (expect calls) passes; an error that is not a failed expectation is a bug, and thrown. */
@@ -95,8 +112,14 @@ function passes(check: () => void): boolean {
  * variant's row records whether it held; the half-space variant must keep it unless
  * `enforce` is false (a known finding, asserted by its own `it.fails`).
  */
-export function eachRaster<M>(label: string, invariant: string, run: (raster: Raster) => M,
-                              figures: (m: M) => Figures, check: (m: M) => void, enforce = true): M[] {
+export function eachRaster<M>(
+  label: string,
+  invariant: string,
+  run: (raster: Raster) => M,
+  figures: (m: M) => Figures,
+  check: (m: M) => void,
+  enforce = true,
+): M[] {
   const measured = RASTERS.map((raster) => {
     const m = run(raster);
     findings.push({ case: label, raster, invariant, holds: passes(() => check(m)), ...figures(m) });

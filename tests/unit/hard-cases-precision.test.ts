@@ -1,4 +1,4 @@
-// Hard cases of precision (issue 4, cases 7, 8, 10, 12): depth order and depth precision,
+// Hard cases of precision (cases 7, 8, 10, 12; docs/design.md, Correctness and error): depth order and depth precision,
 // far from the origin, degenerate faces in a lit mesh and extreme scales (cases 9
 // and 11 are in hard-cases-texture.test.ts); each against the reference renderer,
 // for both C++ raster variants, judged for each and printed in one table at the end.
@@ -7,7 +7,17 @@
 import { describe, expect, it } from 'vitest';
 import { OrbitControls } from '../../web/src/ui/orbit-controls';
 import { brokenGrid, COPLANAR, planesApart } from '../../web/src/labs/hard-case-scenes.js';
-import { core, drawScene, eachRaster, errorFigures, measure, type Measured, type Raster, show, useHardCases } from './hard-case-kit';
+import {
+  core,
+  drawScene,
+  eachRaster,
+  errorFigures,
+  measure,
+  type Measured,
+  type Raster,
+  show,
+  useHardCases,
+} from './hard-case-kit';
 
 useHardCases('precision');
 
@@ -21,24 +31,39 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
     // triangle of an exact plane gives a pixel the same float depth.
     for (const [name, { scene, exact }] of Object.entries(COPLANAR)) {
       show(scene);
-      const coverage = core.referenceCoverage(), ids = core.referenceIds();
+      const coverage = core.referenceCoverage(),
+        ids = core.referenceIds();
       const overlap = coverage.filter((c) => c === 2).length;
       expect(overlap).toBeGreaterThan(1000);
-      if (exact) expect(ids.every((id, p) => coverage[p] < 2 || id === 0), `${name}: the reference keeps the first`).toBe(true);
-      const invariant = exact ? 'the same picture in every run, and the triangle drawn first keeps the overlap (no depth-order mistake)'
-                              : 'the same picture in every run (snapping moved the vertices off one plane: the nearer wins, as the reference decides)';
+      if (exact)
+        expect(
+          ids.every((id, p) => coverage[p] < 2 || id === 0),
+          `${name}: the reference keeps the first`,
+        ).toBe(true);
+      const invariant = exact
+        ? 'the same picture in every run, and the triangle drawn first keeps the overlap (no depth-order mistake)'
+        : 'the same picture in every run (snapping moved the vertices off one plane: the nearer wins, as the reference decides)';
       const twice = (raster: Raster) => ({ first: measure(raster), again: measure(raster) });
-      eachRaster(`7 coplanar, ${name}`, invariant, twice, (m) => ({ ...errorFigures(m.first.error), overlap }), (m) => {
-        expect(Array.from(u32(m.again.rgba)), 'two runs').toEqual(Array.from(u32(m.first.rgba)));
-        if (exact) expect(m.first.error.depthOrder).toBe(0);
-      });
+      eachRaster(
+        `7 coplanar, ${name}`,
+        invariant,
+        twice,
+        (m) => ({ ...errorFigures(m.first.error), overlap }),
+        (m) => {
+          expect(Array.from(u32(m.again.rgba)), 'two runs').toEqual(Array.from(u32(m.first.rgba)));
+          if (exact) expect(m.first.error.depthOrder).toBe(0);
+        },
+      );
     }
   });
 
   // Window depth z_w(d) = (f + n) / (2 (f - n)) - f n / ((f - n) d) + 1/2 at view distance d.
-  const near = 0.01, far = 10000, d = 1000;
+  const near = 0.01,
+    far = 10000,
+    d = 1000;
   const zWindow = (dist: number) => (far + near) / (2 * (far - near)) - (far * near) / ((far - near) * dist) + 0.5;
-  const f32 = new Float32Array(1), bits = new Uint32Array(f32.buffer);
+  const f32 = new Float32Array(1),
+    bits = new Uint32Array(f32.buffer);
   f32[0] = zWindow(d);
   const below = f32[0];
   bits[0] += 1;
@@ -54,16 +79,23 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
   }
 
   it('two planes 1e-3 apart: the reference orders them, and the float32 depth step is printed', () => {
-    console.log(`float32 window depth at distance ${d} (near ${near}, far ${far}): z_w = ${zWindow(d)}, one step ${step.toExponential(3)} ` +
-                `= ${(step / slope).toFixed(2)} world units of distance; planes 1e-3 apart differ by ${(slope * 1e-3).toExponential(3)} in z_w`);
+    console.log(
+      `float32 window depth at distance ${d} (near ${near}, far ${far}): z_w = ${zWindow(d)}, one step ${step.toExponential(3)} ` +
+        `= ${(step / slope).toFixed(2)} world units of distance; planes 1e-3 apart differ by ${(slope * 1e-3).toExponential(3)} in z_w`,
+    );
     expect(step / slope).toBeGreaterThan(1); // float32 cannot tell them apart there
     const won: number[] = [];
     for (const nearFirst of [true, false]) {
       won.push(planes(nearFirst));
       // The far one drawn first is a known finding (below).
-      eachRaster(`7 planes 1e-3 apart, ${nearFirst ? 'near' : 'far'} drawn first`, 'the nearer plane shows wherever both cover (no depth-order mistake)',
-                 measure, (m) => ({ ...errorFigures(m.error), depthStep: `${(step / slope).toFixed(2)} units` }),
-                 (m) => expect(m.error.depthOrder).toBe(0), nearFirst);
+      eachRaster(
+        `7 planes 1e-3 apart, ${nearFirst ? 'near' : 'far'} drawn first`,
+        'the nearer plane shows wherever both cover (no depth-order mistake)',
+        measure,
+        (m) => ({ ...errorFigures(m.error), depthStep: `${(step / slope).toFixed(2)} units` }),
+        (m) => expect(m.error.depthOrder).toBe(0),
+        nearFirst,
+      );
     }
     expect(won[0]).toBeGreaterThan(160 * 120 * 0.4);
     expect(won[1]).toBe(won[0]);
@@ -88,7 +120,8 @@ describe('8. an object 10^6 units from the origin, the camera beside it', () => 
     core.set({ camera: camera(dz) });
     core.referenceRender();
     core.render();
-    const xy = core.screenOutput().xy, ref = core.referenceScreenXY();
+    const xy = core.screenOutput().xy,
+      ref = core.referenceScreenXY();
     return { mine: Array.from(ref, (_, i) => xy[i] / 256), ref: Array.from(ref) };
   }
 
@@ -99,7 +132,9 @@ describe('8. an object 10^6 units from the origin, the camera beside it', () => 
     core.loadShape('sphere', 16);
     core.setWorldTransform(0, { translate: [1e6, 1e6, 0] });
     drawScene({ width: 200, height: 150, cull: true, camera: camera(0) });
-    let jump = 0, off = 0, referenceStep = 0;
+    let jump = 0,
+      off = 0,
+      referenceStep = 0;
     let last = positions(0);
     for (let k = 1; k <= 12; k++) {
       const next = positions(k * 2e-5);
@@ -119,9 +154,18 @@ describe('8. an object 10^6 units from the origin, the camera beside it', () => 
     expect(referenceStep).toBeLessThan(0.02); // the reference moves smoothly
     // The positions come from the view stage, which both variants share.
     drawScene({ width: 200, height: 150, cull: true, camera: camera(0) });
-    const positionFigures = { jumpPx: Number(jump.toFixed(2)), offPx: Number(off.toFixed(2)), referenceStepPx: Number(referenceStep.toFixed(4)) };
-    eachRaster('8 at 10^6', 'no jump of a pixel between frames under tiny camera moves',
-               measure, (m) => ({ ...errorFigures(m.error), ...positionFigures }), () => expect(jump).toBeLessThan(1));
+    const positionFigures = {
+      jumpPx: Number(jump.toFixed(2)),
+      offPx: Number(off.toFixed(2)),
+      referenceStepPx: Number(referenceStep.toFixed(4)),
+    };
+    eachRaster(
+      '8 at 10^6',
+      'no jump of a pixel between frames under tiny camera moves',
+      measure,
+      (m) => ({ ...errorFigures(m.error), ...positionFigures }),
+      () => expect(jump).toBeLessThan(1),
+    );
   });
 
   // Finding: the world stage leaves world positions in float, and at 10^6 a float's
@@ -150,11 +194,16 @@ describe('10. faces of zero area inside a Gouraud mesh', () => {
       for (const s of streams) expect(s.every(Number.isFinite), `${shading}: streams`).toBe(true);
       const covered = core.referenceCoverage();
       const black = (m: Measured) => u32(m.rgba).filter((c, p) => covered[p] && c === 0xff000000).length; // what a NaN turns into
-      eachRaster(`10 broken grid, ${shading}`, 'no NaN normal or colour (no black pixel); colours within 2 levels of the reference', measure,
-                 (m) => ({ ...errorFigures(m.error), blackPixels: black(m) }), (m) => {
-                   expect(black(m)).toBe(0);
-                   expect(m.error.maxDiff, shading).toBeLessThanOrEqual(2);
-                 });
+      eachRaster(
+        `10 broken grid, ${shading}`,
+        'no NaN normal or colour (no black pixel); colours within 2 levels of the reference',
+        measure,
+        (m) => ({ ...errorFigures(m.error), blackPixels: black(m) }),
+        (m) => {
+          expect(black(m)).toBe(0);
+          expect(m.error.maxDiff, shading).toBeLessThanOrEqual(2);
+        },
+      );
     }
   });
 });
@@ -167,7 +216,10 @@ describe('12. models scaled by 10^-6 and 10^6', () => {
     const g = globalThis as Record<string, unknown>;
     g.window ??= { addEventListener() {} };
     g.requestAnimationFrame ??= () => 0;
-    const element = { addEventListener() {}, getBoundingClientRect: () => ({ width: 160, height: 120 }) } as unknown as HTMLElement;
+    const element = {
+      addEventListener() {},
+      getBoundingClientRect: () => ({ width: 160, height: 120 }),
+    } as unknown as HTMLElement;
     const orbit = new OrbitControls(element);
     core.loadShape('sphere', 24);
     const covered: number[] = [];
@@ -176,15 +228,27 @@ describe('12. models scaled by 10^-6 and 10^6', () => {
       const b = core.bounds();
       orbit.fit({ min: b.slice(0, 3), max: b.slice(3, 6) });
       drawScene({ width: 160, height: 120, shading: 'gouraud', cull: true, camera: orbit.camera() });
-      let n = 0, sx = 0, sy = 0;
-      core.referenceCoverage().forEach((c, p) => c && (n++, (sx += p % 160), (sy += Math.floor(p / 160))));
+      let n = 0,
+        sx = 0,
+        sy = 0;
+      core.referenceCoverage().forEach((c, p) => {
+        if (!c) return;
+        n++;
+        sx += p % 160;
+        sy += Math.floor(p / 160);
+      });
       covered.push(n);
       expect(Math.hypot(sx / n - 79.5, sy / n - 59.5), `scale ${scale}: centred`).toBeLessThan(2);
-      eachRaster(`12 scale ${scale}`, 'drawn as the reference draws it: coverage within 1e-3, colours within 2 levels', measure,
-                 (m) => errorFigures(m.error), (m) => {
-                   expect(m.error.coverage, `scale ${scale}`).toBeLessThan(1e-3);
-                   expect(m.error.maxDiff, `scale ${scale}`).toBeLessThanOrEqual(2);
-                 });
+      eachRaster(
+        `12 scale ${scale}`,
+        'drawn as the reference draws it: coverage within 1e-3, colours within 2 levels',
+        measure,
+        (m) => errorFigures(m.error),
+        (m) => {
+          expect(m.error.coverage, `scale ${scale}`).toBeLessThan(1e-3);
+          expect(m.error.maxDiff, `scale ${scale}`).toBeLessThanOrEqual(2);
+        },
+      );
     }
     expect(covered[0]).toBeGreaterThan(3000);
     for (const n of covered) expect(Math.abs(n - covered[0])).toBeLessThan(covered[0] * 0.01);

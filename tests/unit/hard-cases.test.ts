@@ -1,4 +1,4 @@
-// Hard cases of coverage (issue 4, cases 1-6), each a scene (web/src/labs/hard-case-scenes.js)
+// Hard cases of coverage (cases 1-6; docs/design.md, Correctness and error), each a scene (web/src/labs/hard-case-scenes.js)
 // with the invariant it must keep, drawn by the C++ raster variants and compared with
 // the reference. Every variant is judged and reported in the table printed at the end;
 // the half-space rasterizer must keep every invariant (where the DDA scanline one
@@ -11,8 +11,16 @@
 // reference's double ones (an edge moves 1/256 pixel): those differences are bounded.
 import { describe, expect, it } from 'vitest';
 import {
-  DEGENERATE, FAN, FAR_OFF_SCREEN, GRIDS, NEAR_PLANE, nearPlaneTogether, perspectiveSubpixel, randomSubpixel,
-  SLIVER_PAIRS, viewScene,
+  DEGENERATE,
+  FAN,
+  FAR_OFF_SCREEN,
+  GRIDS,
+  NEAR_PLANE,
+  nearPlaneTogether,
+  perspectiveSubpixel,
+  randomSubpixel,
+  SLIVER_PAIRS,
+  viewScene,
 } from '../../web/src/labs/hard-case-scenes.js';
 import { core, drawScene, eachRaster, errorFigures, measure, type Raster, show, useHardCases } from './hard-case-kit';
 
@@ -22,11 +30,20 @@ useHardCases('coverage');
 function measureCoverage(raster: Raster) {
   core.set({ raster, debug: 'overdraw' });
   core.render();
-  const counts = core.overdraw().counts, reference = core.referenceCoverage();
-  let differ = 0, doubles = 0, gaps = 0, extra = 0, max = 0, covered = 0;
+  const counts = core.overdraw().counts,
+    reference = core.referenceCoverage();
+  let differ = 0,
+    doubles = 0,
+    gaps = 0,
+    extra = 0,
+    max = 0,
+    covered = 0;
   counts.forEach((c, p) => {
     const r = reference[p];
-    (differ += +(c !== r)), (doubles += +(c > 1 && r <= 1)), (gaps += +(r > 0 && c === 0)), (extra += +(r === 0 && c > 0));
+    (differ += +(c !== r)),
+      (doubles += +(c > 1 && r <= 1)),
+      (gaps += +(r > 0 && c === 0)),
+      (extra += +(r === 0 && c > 0));
     (max = Math.max(max, c)), (covered += +(c > 0));
   });
   return { counts, reference, differ, doubles, gaps, extra, max, covered, error: measure(raster).error };
@@ -36,7 +53,17 @@ type Coverage = ReturnType<typeof measureCoverage>;
 
 const coverageFigures = (m: Coverage) => {
   const { maxDiff, psnr, depthOrder } = errorFigures(m.error);
-  return { covered: m.covered, differ: m.differ, doubles: m.doubles, gaps: m.gaps, extra: m.extra, maxCount: m.max, maxDiff, psnr, depthOrder };
+  return {
+    covered: m.covered,
+    differ: m.differ,
+    doubles: m.doubles,
+    gaps: m.gaps,
+    extra: m.extra,
+    maxCount: m.max,
+    maxDiff,
+    psnr,
+    depthOrder,
+  };
 };
 
 /** Judges every variant on the scene drawn last. */
@@ -53,19 +80,27 @@ describe('1. a closed mesh and a 1,000-triangle fan at non-integer positions', (
     for (const cull of [true, false]) {
       const layers = cull ? 1 : 2;
       drawScene({ width: 160, height: 120, cull, camera: { eye: [0.313, 0.221, 3.107], target: [0.1, -0.05, 0] } });
-      judge(`1 sphere cull=${cull}`, `every covered pixel drawn exactly ${layers === 1 ? 'once' : 'twice'} (no crack, no seam); coverage within 1e-3 of the reference (float transforms)`, (m) => {
-        expect(m.max).toBe(layers);
-        expect(m.counts.every((c) => c === 0 || c === layers)).toBe(true);
-        expect(m.covered).toBeGreaterThan(4000);
-        expect(m.differ).toBeLessThan(m.covered * 1e-3); // float transforms: an edge may move 1/256 pixel
-      });
+      judge(
+        `1 sphere cull=${cull}`,
+        `every covered pixel drawn exactly ${layers === 1 ? 'once' : 'twice'} (no crack, no seam); coverage within 1e-3 of the reference (float transforms)`,
+        (m) => {
+          expect(m.max).toBe(layers);
+          expect(m.counts.every((c) => c === 0 || c === layers)).toBe(true);
+          expect(m.covered).toBeGreaterThan(4000);
+          expect(m.differ).toBeLessThan(m.covered * 1e-3); // float transforms: an edge may move 1/256 pixel
+        },
+      );
     }
   });
 
   it('covers a fan of 1,000 thin triangles about a non-integer centre exactly once', () => {
     show(FAN.scene);
     const [cx, cy] = FAN.centre;
-    expect(core.referenceCoverage().every((c, p) => c === 1 || Math.hypot((p % 64) + 0.5 - cx, Math.floor(p / 64) + 0.5 - cy) > FAN.radius - 0.1)).toBe(true);
+    expect(
+      core
+        .referenceCoverage()
+        .every((c, p) => c === 1 || Math.hypot((p % 64) + 0.5 - cx, Math.floor(p / 64) + 0.5 - cy) > FAN.radius - 0.1),
+    ).toBe(true);
     judge('1 fan 1000', "every pixel of the disc drawn exactly once: the reference's coverage", (m) => {
       expect(m.max).toBe(1);
       exactCoverage(m);
@@ -143,11 +178,15 @@ describe('6. slivers (aspect 10^6) and subpixel triangles', () => {
   it('slivers whose long edge runs through pixel centres: the reference coverage, each centre once', () => {
     for (const [k, { centres, scene }] of SLIVER_PAIRS.entries()) {
       show(scene);
-      judge(`6 sliver pair #${k} through centres`, "the reference's coverage: each centre on the shared edge drawn once", (m) => {
-        exactCoverage(m);
-        expect(m.max).toBe(1);
-        expect(m.covered).toBe(centres);
-      });
+      judge(
+        `6 sliver pair #${k} through centres`,
+        "the reference's coverage: each centre on the shared edge drawn once",
+        (m) => {
+          exactCoverage(m);
+          expect(m.max).toBe(1);
+          expect(m.covered).toBe(centres);
+        },
+      );
     }
   });
 
@@ -161,9 +200,13 @@ describe('6. slivers (aspect 10^6) and subpixel triangles', () => {
 
   it('the same in 3D under perspective: coverage within the snapping of float transforms', () => {
     show(perspectiveSubpixel(2024));
-    judge('6 perspective subpixel and slivers', "coverage within 1% of the reference's (float transforms snap a vertex a subpixel apart)", (m) => {
-      expect(m.covered).toBeGreaterThan(100);
-      expect(m.differ).toBeLessThanOrEqual(m.covered * 0.01);
-    });
+    judge(
+      '6 perspective subpixel and slivers',
+      "coverage within 1% of the reference's (float transforms snap a vertex a subpixel apart)",
+      (m) => {
+        expect(m.covered).toBeGreaterThan(100);
+        expect(m.differ).toBeLessThanOrEqual(m.covered * 0.01);
+      },
+    );
   });
 });

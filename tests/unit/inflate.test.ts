@@ -155,7 +155,8 @@ describe('round trips against node:zlib', () => {
   });
 
   test('several members, concatenated', () => {
-    const a = text(10_000), b = randomBytes(5_000);
+    const a = text(10_000),
+      b = randomBytes(5_000);
     const gz = new Uint8Array([...gzip(a), ...gzip(b, { level: 0 })]);
     expectRoundTrip(new Uint8Array([...a, ...b]), gz);
   });
@@ -188,7 +189,12 @@ describe('round trips against node:zlib', () => {
     w.bits(1, 5).bits(1, 5).bits(14, 4); // 258 literal/length codes, 2 distance codes, 18 code-length codes
     // Code-length code: 0, 1, 2 two bits long; 17, 18 three bits (order 16 17 18 0 8 7 9 6 10 5 11 4 12 3 13 2 14 1).
     for (const len of [0, 3, 3, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 2]) w.bits(len, 3);
-    const [L0, , L2, ZEROS] = [[0, 2], [1, 2], [2, 2], [7, 3]]; // canonical codes: 0=00 1=01 2=10 18=111
+    const [L0, , L2, ZEROS] = [
+      [0, 2],
+      [1, 2],
+      [2, 2],
+      [7, 3],
+    ]; // canonical codes: 0=00 1=01 2=10 18=111
     const put = ([code, len]: number[]) => w.code(code, len);
     put(ZEROS).bits(97 - 11, 7); // symbols 0..96 unused
     put(L2).code(2, 2); // 'a' and 'b': 2 bits
@@ -210,8 +216,23 @@ describe('corrupt and truncated streams fail cleanly', () => {
   const gz = gzip(data);
 
   test('truncated anywhere: header, blocks, trailer', () => {
-    for (const n of [1, 5, 9, 10, 11, 100, gz.length >> 1, gz.length - 9, gz.length - 8, gz.length - 4, gz.length - 1]) {
-      expectError(gz.slice(0, n), n < 2 ? /not gzip/ : new RegExp(`gzip: stream truncated after ${n.toLocaleString('en-US')} bytes`));
+    for (const n of [
+      1,
+      5,
+      9,
+      10,
+      11,
+      100,
+      gz.length >> 1,
+      gz.length - 9,
+      gz.length - 8,
+      gz.length - 4,
+      gz.length - 1,
+    ]) {
+      expectError(
+        gz.slice(0, n),
+        n < 2 ? /not gzip/ : new RegExp(`gzip: stream truncated after ${n.toLocaleString('en-US')} bytes`),
+      );
     }
   });
 
@@ -225,7 +246,8 @@ describe('corrupt and truncated streams fail cleanly', () => {
   });
 
   test('flipped bits in the compressed data never crash and never pass', () => {
-    for (let i = 10; i < gz.length - 9; i += 97) { // the last DEFLATE byte may end in padding bits
+    for (let i = 10; i < gz.length - 9; i += 97) {
+      // the last DEFLATE byte may end in padding bits
       const bad = gz.slice();
       bad[i] ^= 0x10;
       expectError(bad, /^gzip: /);
@@ -239,7 +261,10 @@ describe('corrupt and truncated streams fail cleanly', () => {
     const flags = gz.slice();
     flags[3] = 0x20;
     expectError(flags, /gzip: reserved header flags 0x20 are set/);
-    expectError(new Uint8Array([...gz, 0, 0, 0]), /gzip: 3 bytes after the end of the compressed data are not a gzip member/);
+    expectError(
+      new Uint8Array([...gz, 0, 0, 0]),
+      /gzip: 3 bytes after the end of the compressed data are not a gzip member/,
+    );
     expectError(new TextEncoder().encode('plain text'), /gunzip: not gzip data/);
   });
 
@@ -257,7 +282,10 @@ describe('corrupt and truncated streams fail cleanly', () => {
     const w = new BitWriter().bits(1, 1).bits(1, 2);
     w.fixed(65).fixed(257).code(1, 5); // length 3 at distance 2, with 1 byte written
     w.fixed(256);
-    expectError(gzipMember(w.done(), new Uint8Array(4)), /distance 2 reaches before the start of the data \(1 bytes written\)/);
+    expectError(
+      gzipMember(w.done(), new Uint8Array(4)),
+      /distance 2 reaches before the start of the data \(1 bytes written\)/,
+    );
   });
 
   test('invalid distance and literal/length symbols of the fixed code', () => {
@@ -280,7 +308,11 @@ describe('corrupt and truncated streams fail cleanly', () => {
     // 18 = zeros, 7 extra bits + 11. 258 lengths, all zero: no end-of-block code.
     const noEnd = new BitWriter().bits(1, 1).bits(2, 2).bits(0, 5).bits(0, 5).bits(0, 4);
     noEnd.bits(0, 3).bits(0, 3).bits(1, 3).bits(1, 3); // lengths of 16, 17, 18, 0
-    noEnd.code(1, 1).bits(127, 7).code(1, 1).bits(127 - 18, 7); // 138 + 120 = 258 zeros
+    noEnd
+      .code(1, 1)
+      .bits(127, 7)
+      .code(1, 1)
+      .bits(127 - 18, 7); // 138 + 120 = 258 zeros
     expectError(gzipMember(noEnd.done(), new Uint8Array(0)), /no end-of-block code/);
 
     // Code-length code: symbols 16 and 0 one bit each; the first length is a repeat.

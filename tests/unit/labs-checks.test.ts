@@ -4,52 +4,47 @@
 //   times the reference's against 2.5 allowed);
 // - its solution, and every other correct answer written otherwise, pass every
 //   check, and the same checks run twice give the same numbers (seeded inputs);
-// - each seeded bug fails the check named for it, in that check's comparison or by
-//   the frame contract naming the wrong value; a stage that throws or does not
-//   finish there is a crash, and no catch.
+// - its requirements.md names, for every behaviour its instructions require, the
+//   checks that exercise it and the seeded bugs that break it, and every check
+//   exercises some requirement;
+// - each seeded bug fails every check of its requirement, in that check's
+//   comparison or by the frame contract naming the wrong value; a stage that throws
+//   or does not finish there is a crash, and no catch.
 import { beforeAll, describe, expect, it } from 'vitest';
+import { createHash } from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
 import { EaselCore } from '../../web/src/engine/core';
-import { runChecks, type CheckResult } from '../../web/src/engine/lab-check';
-import { LabRunner } from '../../web/src/engine/lab-runner';
-import type { ModuleLoader } from '../../web/src/engine/student-code';
+import type { CheckResult } from '../../web/src/labs/lab-check';
 import { LAB_CHECKS } from '../../web/src/labs/checks';
-import { otherSolutions, seededBugs, solution, testedLabs, variantFiles } from '../labs/submissions';
-import { modelBytes } from './model-files';
+import { otherSolutions, requirements, seededBugs, solution, testedLabs, variantFiles } from '../labs/submissions';
+import { checkLab } from './lab-check-run';
 import { loadModule, root } from './module';
-
-const dataLoader: ModuleLoader = {
-  url: (text) => `data:text/javascript;base64,${Buffer.from(text).toString('base64')}`,
-  import: (url) => import(/* @vite-ignore */ url),
-  revoke: () => {},
-};
-const HELPERS = fs.readFileSync(path.join(root, 'web/src/panel/starters/helpers.js'), 'utf8');
 
 let core: EaselCore;
 beforeAll(async () => {
   core = new EaselCore(await loadModule());
 });
 
+const check = (lab: number, source: string) => checkLab(core, lab, source);
 
-async function check(lab: number, source: string): Promise<CheckResult[]> {
-  const checks = LAB_CHECKS.get(lab)!;
-  const runner = new LabRunner(core);
-  for (const name of checks.models ?? []) {
-    runner.models.set(name, modelBytes(name));
-  }
-  for (const stage of checks.stages) {
-    const error = await runner.load(stage, source, HELPERS, dataLoader);
-    if (error) throw new Error(`${stage} did not load: ${error.message} (line ${error.line})`);
-  }
-  return runChecks(checks, runner);
+/** A result with its pictures as one digest: the same bytes give the same digest, and comparing it is quick. */
+function withPictureDigest(r: CheckResult): CheckResult | (Omit<CheckResult, 'picture'> & { picture: string }) {
+  if (!r.picture) return r;
+  const { yours, reference, diff, width, height } = r.picture;
+  const hash = createHash('sha256').update(`${width}x${height}`);
+  for (const bytes of [yours, reference, diff])
+    hash.update(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength));
+  return { ...r, picture: hash.digest('hex') };
 }
 
 const failing = (results: CheckResult[]) => results.filter((r) => !r.pass).map((r) => r.id);
 
 /** The starter code a student is given for the lab, as the page gives it. */
 function starter(lab: number): string {
-  const dir = fs.readdirSync(path.join(root, 'web/src/labs')).find((d) => d.startsWith(`${String(lab).padStart(2, '0')}-`))!;
+  const dir = fs
+    .readdirSync(path.join(root, 'web/src/labs'))
+    .find((d) => d.startsWith(`${String(lab).padStart(2, '0')}-`))!;
   return fs.readFileSync(path.join(root, 'web/src/labs', dir, 'starter.js'), 'utf8');
 }
 
@@ -79,36 +74,107 @@ for (const lab of testedLabs()) {
       for (const r of results) expect(r.pass, `${r.id}: ${r.detail}`).toBe(true);
       expect(results.map((r) => r.id)).toEqual(LAB_CHECKS.get(lab)!.checks.map((c) => c.id));
       // A timed check's numbers are measured: only its verdict repeats.
-      const timed = new Set(LAB_CHECKS.get(lab)!.checks.filter((c) => c.timed).map((c) => c.id));
-      const repeatable = (rs: CheckResult[]) => rs.map((r) => (timed.has(r.id) ? { id: r.id, pass: r.pass } : r));
+      const timed = new Set(
+        LAB_CHECKS.get(lab)!
+          .checks.filter((c) => c.timed)
+          .map((c) => c.id),
+      );
+      const repeatable = (rs: CheckResult[]) =>
+        rs.map((r) => (timed.has(r.id) ? { id: r.id, pass: r.pass } : withPictureDigest(r)));
       expect(repeatable(await check(lab, solution(lab)))).toEqual(repeatable(results));
     });
 
     const others = variantFiles(lab, 'right');
-    it.skipIf(others.length === 0)(`passes every other correct answer on every check${others.length ? '' : ' (none written yet)'}`, async () => {
-      for (const other of await otherSolutions(lab)) {
-        for (const r of await check(lab, other.source)) expect(r.pass, `${other.name} (${other.differs}), ${r.id}: ${r.detail}`).toBe(true);
+    it.skipIf(others.length === 0)(
+      `passes every other correct answer on every check${others.length ? '' : ' (none written yet)'}`,
+      async () => {
+        const answers = await otherSolutions(lab);
+        for (const other of answers) {
+          for (const r of await check(lab, other.source))
+            expect(r.pass, `${other.name} (${other.differs}), ${r.id}: ${r.detail}`).toBe(true);
+        }
+        console.log(
+          `lab ${lab}: the solution and ${answers.length} other correct answers pass every check (${answers.map((a) => a.differs).join('; ')})`,
+        );
+      },
+    );
+
+    it('lists every requirement of its instructions with the checks that exercise it and a bug that breaks it', () => {
+      const rows = requirements(lab);
+      const ids = LAB_CHECKS.get(lab)!.checks.map((c) => c.id);
+      const files = variantFiles(lab, 'wrong').map((f) => f.replace(/\.js$/, ''));
+      for (const row of rows) {
+        expect(row.checks.length, `"${row.requirement}" names a check`).toBeGreaterThan(0);
+        for (const id of row.checks) expect(ids, `"${row.requirement}" names a check the lab has`).toContain(id);
+        for (const bug of row.bugs) expect(files, `"${row.requirement}" names a bug in tests/labs`).toContain(bug);
       }
+      for (const id of ids)
+        expect(
+          rows.some((r) => r.checks.includes(id)),
+          `check ${id} exercises some requirement`,
+        ).toBe(true);
+      const unbroken = rows.filter((r) => r.bugs.length === 0).map((r) => r.requirement);
+      console.log(`lab ${lab}: ${rows.length} requirements, ${unbroken.length} without a seeded bug`);
+      expect(unbroken).toEqual([]);
     });
 
-    it('catches every seeded bug with the check named for it, in its comparison or by the frame contract', async () => {
+    it('catches every seeded bug with each check of its requirement, in its comparison or by the frame contract', async () => {
       const bugs = await seededBugs(lab);
       expect(bugs.length).toBeGreaterThanOrEqual(3);
-      const ids = LAB_CHECKS.get(lab)!.checks.map((c) => c.id);
       const how = { comparison: 0, contract: 0, crash: 0, missed: 0 };
       for (const bug of bugs) {
-        expect(ids, `${bug.name} names a check the lab has`).toContain(bug.caughtBy);
         const results = await check(lab, bug.source);
-        const named = results.find((r) => r.id === bug.caughtBy)!;
-        const caught = caughtHow(named);
-        how[caught]++;
-        expect(named.pass, `${bug.name} should fail ${bug.caughtBy}; failing: ${failing(results).join(', ') || 'none'}`).toBe(false);
-        expect(caught, `${bug.name} crashed ${bug.caughtBy}, which is no catch: ${named.detail}`).not.toBe('crash');
-        if (caught === 'comparison') expect(named.compared.length).toBeGreaterThan(20);
-        expect(named.detail).toMatch(/\d/); // the numbers
+        for (const id of bug.caughtBy) {
+          const named = results.find((r) => r.id === id)!;
+          const caught = caughtHow(named);
+          how[caught]++;
+          expect(named.pass, `${bug.name} should fail ${id}; failing: ${failing(results).join(', ') || 'none'}`).toBe(
+            false,
+          );
+          expect(caught, `${bug.name} crashed ${id}, which is no catch: ${named.detail}`).not.toBe('crash');
+          if (caught === 'comparison') expect(named.compared.length).toBeGreaterThan(20);
+          expect(named.detail).toMatch(/\d/); // the numbers
+        }
       }
-      console.log(`lab ${lab}: ${bugs.length} seeded bugs: ${how.comparison} caught in their check's comparison, ` +
-                  `${how.contract} by the frame contract (the value named), ${how.crash} only by a crash, ${how.missed} missed`);
+      console.log(
+        `lab ${lab}: ${bugs.length} seeded bugs, each failing the checks of its requirement: ${how.comparison} failures in a check's comparison, ` +
+          `${how.contract} by the frame contract (the value named), ${how.crash} only by a crash, ${how.missed} missed`,
+      );
     });
   });
 }
+
+describe('messages a student can act on', () => {
+  it('tells a stage that left its vertices untouched so, not that its transform is the identity', async () => {
+    const nothing = (stage: string) => `export default function ${stage}(frame) {}\n`;
+    const [scale] = await checkLab(core, 1, nothing('object'), ['scale']);
+    expect(scale.pass).toBe(false);
+    expect(scale.detail).toMatch(
+      /your stage left probe \d+'s corners where they were handed to it, so it applied no transform; the reference's is \[/,
+    );
+    const [rotation] = await checkLab(core, 3, nothing('world'), ['rotation']);
+    expect(rotation.detail).toMatch(/your stage left probe \d+'s corners where they were handed to it/);
+    // A transform that is wrong is shown as the transform it is.
+    const [wrong] = await checkLab(core, 1, (await seededBugs(1)).find((b) => b.name === 'wrong-degrees')!.source, [
+      'rotate-x',
+    ]);
+    expect(wrong.detail).toMatch(/the corners show your transform \[/);
+  });
+
+  it('says whether a wireframe differs in its outline or only in its inner edges', async () => {
+    const dropped = (await seededBugs(9)).find((b) => b.name === 'wrong-drops-straddling')!;
+    const [outline] = await checkLab(core, 9, dropped.source, ['behind-the-eye']);
+    expect(outline.detail).toMatch(/the outline differs: \d+ pixels are inside your polygons and not the reference's/);
+    // The same polygons, each cut into triangles fanned from the middle of its first edge.
+    const fan = 'for (let i = 1; i + 1 < n; i++) emit(polygon[0], polygon[i], polygon[i + 1], t);';
+    const fromEdge = `if (n > 3) {
+    const m = newVertex(polygon[0], polygon[1], 0.5);
+    for (let i = 1; i + 1 < n; i++) emit(m, polygon[i], polygon[i + 1], t);
+    emit(m, polygon[n - 1], polygon[0], t);
+  } else ${fan}`;
+    expect(solution(9)).toContain(fan);
+    const [inner] = await checkLab(core, 9, solution(9).replace(fan, fromEdge), ['behind-the-eye']);
+    expect(inner.pass).toBe(false);
+    expect(inner.detail).toMatch(/the outline is the reference's: only the inner edges differ/);
+  });
+});

@@ -7,17 +7,32 @@ import path from 'node:path';
 import { csv, line, summary, writeReport } from '../../scripts/grade-report.mjs';
 import type { GradeReport, GradedCheck } from '../../web/src/labs/page/automation';
 
-const check = (id: string, pass: boolean, detail = 'd 1') => ({ id, title: id.toUpperCase(), pass, compared: 'c', detail, numbers: {} as Record<string, number> });
+const check = (id: string, pass: boolean, detail = 'd 1') => ({
+  id,
+  title: id.toUpperCase(),
+  pass,
+  compared: 'c',
+  detail,
+  numbers: {} as Record<string, number>,
+});
 const report = (checks: GradedCheck[], extra = {}): GradeReport => ({
-  lab: 1, ok: true, notes: [], checks, passed: checks.filter((c) => c.pass).length, total: checks.length,
-  score: checks.filter((c) => c.pass).length / checks.length, ...extra,
+  lab: 1,
+  ok: true,
+  notes: [],
+  checks,
+  passed: checks.filter((c) => c.pass).length,
+  total: checks.length,
+  score: checks.filter((c) => c.pass).length / checks.length,
+  ...extra,
 });
 
 describe('the grade report', () => {
   it('gives a line per student: the score and what failed', () => {
     expect(line(report([check('a', true), check('b', false)]), 'ann.js')).toBe('ann.js: 1/2  failed: b');
     expect(line(report([check('a', true)]), 'bo.json')).toBe('bo.json: 1/1  all pass');
-    expect(line({ ...report([]), ok: false, error: 'no object stage' }, 'cy.json')).toBe('cy.json: 0/0  not graded: no object stage');
+    expect(line({ ...report([]), ok: false, error: 'no object stage' }, 'cy.json')).toBe(
+      'cy.json: 0/0  not graded: no object stage',
+    );
   });
 
   it('writes the CSV with a column per check, the reason when one cause failed them all, quoted', () => {
@@ -33,7 +48,7 @@ describe('the grade report', () => {
 
   it('puts figures in PNG files beside the JSON and their paths in the report', () => {
     const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'easel-report-'));
-    const png = 'data:image/png;base64,' + Buffer.from('png bytes').toString('base64');
+    const png = `data:image/png;base64,${Buffer.from('png bytes').toString('base64')}`;
     const r = report([{ ...check('picture', false), figures: { yours: png, reference: png, diff: png } }]);
     const { report: written, file } = writeReport(r, dir, 'dee.js');
     expect(file).toBe(path.join(dir, 'dee.json'));

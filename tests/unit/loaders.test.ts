@@ -61,7 +61,11 @@ describe('OBJ', () => {
   });
 
   test('v/vt everywhere: one vertex per distinct (v, vt) pair, uvs kept', () => {
-    const mesh = load(utf8('v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0.5 0.25\nf 1/1 2/2 3/3 4/4\nf 1/4 3/3 2/2\n'));
+    const mesh = load(
+      utf8(
+        'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0.5 0.25\nf 1/1 2/2 3/3 4/4\nf 1/4 3/3 2/2\n',
+      ),
+    );
     expect(mesh.vertices).toBe(5); // 4 corners of the quad, and v1 again with another vt
     expect(mesh.triangles).toBe(3);
     expect(Array.from(mesh.indices)).toEqual([0, 1, 2, 0, 2, 3, 4, 2, 1]);
@@ -70,7 +74,9 @@ describe('OBJ', () => {
   });
 
   test('v/vt/vn everywhere: uvs and unit normals', () => {
-    const mesh = load(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 5\nvn 3 4 0\nf 1/1/1 2/2/1 3/3/2\n'));
+    const mesh = load(
+      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 5\nvn 3 4 0\nf 1/1/1 2/2/1 3/3/2\n'),
+    );
     expect(mesh.vertices).toBe(3);
     expect(Array.from(mesh.uvs!)).toEqual([0, 0, 1, 0, 0, 1]);
     expect(Array.from(mesh.normals!)).toEqual(f32([0, 0, 1, 0, 0, 1, 0.6, 0.8, 0]));
@@ -101,7 +107,14 @@ describe('OBJ', () => {
   });
 
   test('numbers round as Math.fround(parseFloat(s)) does, also past the fast path', () => {
-    const values = ['0.1', '3.14159265358979323846264338327950288', '1e-40', '123456789012345678901234', '0.000000000000000000000000001', '16777217'];
+    const values = [
+      '0.1',
+      '3.14159265358979323846264338327950288',
+      '1e-40',
+      '123456789012345678901234',
+      '0.000000000000000000000000001',
+      '16777217',
+    ];
     const mesh = load(utf8(`v ${values.slice(0, 3).join(' ')}\nv ${values.slice(3).join(' ')}\nv 0 0 0\nf 1 2 3\n`));
     expect(Array.from(mesh.positions.slice(0, 6))).toEqual(f32(values.map(Number)));
   });
@@ -131,27 +144,42 @@ const sizes: Record<PlyType, number> = { char: 1, uchar: 1, short: 2, ushort: 2,
 
 function setValue(view: DataView, at: number, type: PlyType, v: number, little: boolean) {
   switch (type) {
-    case 'char': return view.setInt8(at, v);
-    case 'uchar': return view.setUint8(at, v);
-    case 'short': return view.setInt16(at, v, little);
-    case 'ushort': return view.setUint16(at, v, little);
-    case 'int': return view.setInt32(at, v, little);
-    case 'uint': return view.setUint32(at, v, little);
-    case 'float': return view.setFloat32(at, v, little);
-    case 'double': return view.setFloat64(at, v, little);
+    case 'char':
+      return view.setInt8(at, v);
+    case 'uchar':
+      return view.setUint8(at, v);
+    case 'short':
+      return view.setInt16(at, v, little);
+    case 'ushort':
+      return view.setUint16(at, v, little);
+    case 'int':
+      return view.setInt32(at, v, little);
+    case 'uint':
+      return view.setUint32(at, v, little);
+    case 'float':
+      return view.setFloat32(at, v, little);
+    case 'double':
+      return view.setFloat64(at, v, little);
   }
 }
 
-function writePly(format: PlyFormat, elements: PlyElement[], comments = ['comment made by the test', 'obj_info none']): Uint8Array {
-  let header = `ply\nformat ${format} 1.0\n${comments.map((c) => c + '\n').join('')}`;
+function writePly(
+  format: PlyFormat,
+  elements: PlyElement[],
+  comments = ['comment made by the test', 'obj_info none'],
+): Uint8Array {
+  let header = `ply\nformat ${format} 1.0\n${comments.map((c) => `${c}\n`).join('')}`;
   for (const e of elements) {
     header += `element ${e.name} ${e.declare ?? e.rows.length}\n`;
-    for (const p of e.properties) header += p.count ? `property list ${p.count} ${p.type} ${p.name}\n` : `property ${p.type} ${p.name}\n`;
+    for (const p of e.properties)
+      header += p.count ? `property list ${p.count} ${p.type} ${p.name}\n` : `property ${p.type} ${p.name}\n`;
   }
   header += 'end_header\n';
   if (format === 'ascii') {
-    const lines = elements.flatMap((e) => e.rows.map((row) => row.map((v) => (Array.isArray(v) ? [v.length, ...v].join(' ') : String(v))).join(' ')));
-    return utf8(header + lines.map((l) => l + '\n').join(''));
+    const lines = elements.flatMap((e) =>
+      e.rows.map((row) => row.map((v) => (Array.isArray(v) ? [v.length, ...v].join(' ') : String(v))).join(' ')),
+    );
+    return utf8(header + lines.map((l) => `${l}\n`).join(''));
   }
   const little = format === 'binary_little_endian';
   let size = 0;
@@ -191,16 +219,30 @@ function writePly(format: PlyFormat, elements: PlyElement[], comments = ['commen
 // before and after the ones that matter.
 function samplePly(): PlyElement[] {
   return [
-    { name: 'camera', properties: [{ name: 'params', type: 'float', count: 'uchar' }, { name: 'id', type: 'ushort' }], rows: [[[1.5, 2, 3], 7]] },
+    {
+      name: 'camera',
+      properties: [
+        { name: 'params', type: 'float', count: 'uchar' },
+        { name: 'id', type: 'ushort' },
+      ],
+      rows: [[[1.5, 2, 3], 7]],
+    },
     {
       name: 'vertex',
       properties: [
-        { name: 'x', type: 'float' }, { name: 'y', type: 'float' }, { name: 'z', type: 'float' },
+        { name: 'x', type: 'float' },
+        { name: 'y', type: 'float' },
+        { name: 'z', type: 'float' },
         { name: 'confidence', type: 'float' },
-        { name: 'nx', type: 'float' }, { name: 'ny', type: 'float' }, { name: 'nz', type: 'float' },
+        { name: 'nx', type: 'float' },
+        { name: 'ny', type: 'float' },
+        { name: 'nz', type: 'float' },
         { name: 'intensity', type: 'double' },
-        { name: 'red', type: 'uchar' }, { name: 'green', type: 'uchar' }, { name: 'blue', type: 'uchar' },
-        { name: 'u', type: 'float' }, { name: 'v', type: 'float' },
+        { name: 'red', type: 'uchar' },
+        { name: 'green', type: 'uchar' },
+        { name: 'blue', type: 'uchar' },
+        { name: 'u', type: 'float' },
+        { name: 'v', type: 'float' },
       ],
       rows: [
         [0, 0, 0, 0.5, 0, 0, 2, 0.25, 255, 0, 0, 0, 0],
@@ -212,10 +254,26 @@ function samplePly(): PlyElement[] {
     },
     {
       name: 'face',
-      properties: [{ name: 'vertex_indices', type: 'int', count: 'uchar' }, { name: 'flags', type: 'uchar' }],
-      rows: [[[0, 1, 2, 3], 1], [[0, 2, 4], 0]],
+      properties: [
+        { name: 'vertex_indices', type: 'int', count: 'uchar' },
+        { name: 'flags', type: 'uchar' },
+      ],
+      rows: [
+        [[0, 1, 2, 3], 1],
+        [[0, 2, 4], 0],
+      ],
     },
-    { name: 'edge', properties: [{ name: 'vertex1', type: 'int' }, { name: 'vertex2', type: 'int' }], rows: [[0, 1], [1, 2]] },
+    {
+      name: 'edge',
+      properties: [
+        { name: 'vertex1', type: 'int' },
+        { name: 'vertex2', type: 'int' },
+      ],
+      rows: [
+        [0, 1],
+        [1, 2],
+      ],
+    },
   ];
 }
 
@@ -244,11 +302,20 @@ describe('PLY', () => {
       {
         name: 'vertex',
         properties: [
-          { name: 'x', type: 'double' }, { name: 'y', type: 'double' }, { name: 'z', type: 'double' },
-          { name: 's', type: 'float' }, { name: 't', type: 'float' },
-          { name: 'red', type: 'float' }, { name: 'green', type: 'float' }, { name: 'blue', type: 'float' },
+          { name: 'x', type: 'double' },
+          { name: 'y', type: 'double' },
+          { name: 'z', type: 'double' },
+          { name: 's', type: 'float' },
+          { name: 't', type: 'float' },
+          { name: 'red', type: 'float' },
+          { name: 'green', type: 'float' },
+          { name: 'blue', type: 'float' },
         ],
-        rows: [[0, 0, 0, 0, 0, 1, 0.5, 0], [1, 0, 0, 1, 0, 0, 1, 0], [0, 1, 0, 0, 1, 0, 0, 1]],
+        rows: [
+          [0, 0, 0, 0, 0, 1, 0.5, 0],
+          [1, 0, 0, 1, 0, 0, 1, 0],
+          [0, 1, 0, 0, 1, 0, 0, 1],
+        ],
       },
       { name: 'face', properties: [{ name: 'vertex_index', type: 'uint', count: 'uint' }], rows: [[[0, 1, 2]]] },
     ]);
@@ -257,12 +324,14 @@ describe('PLY', () => {
     expect(Array.from(mesh.uvs!)).toEqual([0, 0, 1, 0, 0, 1]);
     expect(Array.from(mesh.colors!)).toEqual([1, 0.5, 0, 0, 1, 0, 0, 0, 1]);
     expect(mesh.normals).toBeNull();
-    const ascii = 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float32 x\nproperty float32 y\nproperty float32 z\nelement face 1\nproperty list uint8 int32 vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n';
+    const ascii =
+      'ply\nformat ascii 1.0\nelement vertex 3\nproperty float32 x\nproperty float32 y\nproperty float32 z\nelement face 1\nproperty list uint8 int32 vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n';
     expect(load(utf8(ascii)).triangles).toBe(1);
   });
 
   test('CRLF header and body, blank lines, no newline at the end', () => {
-    const text = 'ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n0 0 0\r\n\r\n1 0 0\r\n0 1 0\r\n3 0 1 2';
+    const text =
+      'ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\nproperty float y\r\nproperty float z\r\nelement face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n0 0 0\r\n\r\n1 0 0\r\n0 1 0\r\n3 0 1 2';
     const mesh = load(utf8(text));
     expect(Array.from(mesh.positions)).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0]);
   });
@@ -291,19 +360,23 @@ describe('real models', () => {
   for (const [name, model, triangles, vertices, uvs] of realModels) {
     // Only a model fetched from the npm registry may be absent (an offline machine).
     const skip = !hasModel(model) && FETCHED_MODELS.includes(model);
-    test.skipIf(skip)(`${name}: ${triangles} triangles`, () => {
-      const bytes = modelBytes(model);
-      const t0 = performance.now();
-      const mesh = load(bytes);
-      const ms = performance.now() - t0;
-      console.log(`${name}: ${mesh.triangles} triangles, ${mesh.vertices} vertices in ${ms.toFixed(0)} ms`);
-      expect(mesh.triangles).toBe(triangles);
-      if (vertices !== null) expect(mesh.vertices).toBe(vertices);
-      expect(mesh.uvs !== null).toBe(uvs);
-      expect(mesh.positions.every(Number.isFinite)).toBe(true);
-      expect(Math.max(...mesh.indices.subarray(0, 3000))).toBeLessThan(mesh.vertices);
-      expect(ms).toBeLessThan(10_000); // the budget is "a couple of seconds" for the full dragon
-    }, 60_000);
+    test.skipIf(skip)(
+      `${name}: ${triangles} triangles`,
+      () => {
+        const bytes = modelBytes(model);
+        const t0 = performance.now();
+        const mesh = load(bytes);
+        const ms = performance.now() - t0;
+        console.log(`${name}: ${mesh.triangles} triangles, ${mesh.vertices} vertices in ${ms.toFixed(0)} ms`);
+        expect(mesh.triangles).toBe(triangles);
+        if (vertices !== null) expect(mesh.vertices).toBe(vertices);
+        expect(mesh.uvs !== null).toBe(uvs);
+        expect(mesh.positions.every(Number.isFinite)).toBe(true);
+        expect(Math.max(...mesh.indices.subarray(0, 3000))).toBeLessThan(mesh.vertices);
+        expect(ms).toBeLessThan(10_000); // the budget is "a couple of seconds" for the full dragon
+      },
+      60_000,
+    );
   }
 });
 
@@ -320,12 +393,36 @@ function expectRefused(bytes: Uint8Array, pattern: RegExp) {
   expect(currentMesh(m)).toEqual(before);
 }
 
-const tinyPly = (format: PlyFormat, vertexRows: number[][], faces: number[][], declare: { vertex?: number; face?: number } = {}) =>
+const tinyPly = (
+  format: PlyFormat,
+  vertexRows: number[][],
+  faces: number[][],
+  declare: { vertex?: number; face?: number } = {},
+) =>
   writePly(format, [
-    { name: 'vertex', properties: [{ name: 'x', type: 'float' }, { name: 'y', type: 'float' }, { name: 'z', type: 'float' }], rows: vertexRows, declare: declare.vertex },
-    { name: 'face', properties: [{ name: 'vertex_indices', type: 'int', count: 'uchar' }], rows: faces.map((f) => [f]), declare: declare.face },
+    {
+      name: 'vertex',
+      properties: [
+        { name: 'x', type: 'float' },
+        { name: 'y', type: 'float' },
+        { name: 'z', type: 'float' },
+      ],
+      rows: vertexRows,
+      declare: declare.vertex,
+    },
+    {
+      name: 'face',
+      properties: [{ name: 'vertex_indices', type: 'int', count: 'uchar' }],
+      rows: faces.map((f) => [f]),
+      declare: declare.face,
+    },
   ]);
-const quad = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]];
+const quad = [
+  [0, 0, 0],
+  [1, 0, 0],
+  [1, 1, 0],
+  [0, 1, 0],
+];
 
 describe('malformed files are refused with the place and the reason', () => {
   test('empty file', () => {
@@ -335,31 +432,61 @@ describe('malformed files are refused with the place and the reason', () => {
 
   test('truncated: binary PLY shorter than its header promises', () => {
     for (const format of ['binary_little_endian', 'binary_big_endian'] as const) {
-      const bytes = tinyPly(format, quad, [[0, 1, 2], [0, 2, 3]]);
-      expectRefused(bytes.slice(0, bytes.length - 5), /PLY element face 1 \(byte \d+\), property vertex_indices: the list says 3 values, but the file ends after 1 \(truncated\?\)/);
-      expectRefused(bytes.slice(0, bytes.length - 13), /^PLY element face 1: the file ends before it, but the header promises 2 face elements \(truncated\?\)$/);
+      const bytes = tinyPly(format, quad, [
+        [0, 1, 2],
+        [0, 2, 3],
+      ]);
+      expectRefused(
+        bytes.slice(0, bytes.length - 5),
+        /PLY element face 1 \(byte \d+\), property vertex_indices: the list says 3 values, but the file ends after 1 \(truncated\?\)/,
+      );
+      expectRefused(
+        bytes.slice(0, bytes.length - 13),
+        /^PLY element face 1: the file ends before it, but the header promises 2 face elements \(truncated\?\)$/,
+      );
     }
   });
 
   test('truncated: ASCII PLY with fewer lines than its counts', () => {
-    const text = new TextDecoder().decode(tinyPly('ascii', quad.map((r) => r.map((v) => v + 0.125)), [[0, 1, 2]]));
+    const text = new TextDecoder().decode(
+      tinyPly(
+        'ascii',
+        quad.map((r) => r.map((v) => v + 0.125)),
+        [[0, 1, 2]],
+      ),
+    );
     const cut = text.split('\n').slice(0, -3).join('\n'); // drops the face and the last vertex
-    expectRefused(utf8(cut), /^PLY element vertex 3: the file ends before it, but the header promises 4 vertex elements \(truncated\?\)$/);
-    expectRefused(utf8(text.replace('1.125 1.125 0.125\n', '1.125 1.125\n')), /^PLY element vertex 2 \(line 14\), property z: the line ends before this value$/);
+    expectRefused(
+      utf8(cut),
+      /^PLY element vertex 3: the file ends before it, but the header promises 4 vertex elements \(truncated\?\)$/,
+    );
+    expectRefused(
+      utf8(text.replace('1.125 1.125 0.125\n', '1.125 1.125\n')),
+      /^PLY element vertex 2 \(line 14\), property z: the line ends before this value$/,
+    );
   });
 
   test('truncated so far that the counts cannot fit: refused from the header', () => {
     const bin = tinyPly('binary_little_endian', quad, [[0, 1, 2]]);
     const cut = bin.slice(0, bin.length - 13 - 48 + 22); // two vertices and a bit: 22 bytes of 48
-    expectRefused(cut, /^PLY header line 5: element vertex 4 needs at least 12 bytes each, but only 22 bytes follow the header \(a wrong count, or a truncated file\)$/);
+    expectRefused(
+      cut,
+      /^PLY header line 5: element vertex 4 needs at least 12 bytes each, but only 22 bytes follow the header \(a wrong count, or a truncated file\)$/,
+    );
     const noFaces = bin.slice(0, bin.length - 13);
-    expectRefused(noFaces, /^PLY header line 9: element face 1 needs at least 1 byte each, but only 0 of the 48 bytes after the header are left for it/);
+    expectRefused(
+      noFaces,
+      /^PLY header line 9: element face 1 needs at least 1 byte each, but only 0 of the 48 bytes after the header are left for it/,
+    );
   });
 
   test('truncated, or corrupt, gzip', () => {
     const gz = gzip(tinyPly('ascii', quad, [[0, 1, 2]]));
     expectRefused(gz.slice(0, 30), /^gzip: stream truncated after 30 bytes/);
-    expectRefused(gz.slice(0, gz.length - 3), new RegExp(`^gzip: stream truncated after ${gz.length - 3} bytes \\(it ends before the 8-byte trailer\\)`));
+    expectRefused(
+      gz.slice(0, gz.length - 3),
+      new RegExp(`^gzip: stream truncated after ${gz.length - 3} bytes \\(it ends before the 8-byte trailer\\)`),
+    );
     const crc = gz.slice();
     crc[crc.length - 6] ^= 0xff;
     expectRefused(crc, /^gzip: CRC-32 mismatch/);
@@ -371,55 +498,113 @@ describe('malformed files are refused with the place and the reason', () => {
 
   test('face lists of 1 or 2 vertices', () => {
     for (const format of ['ascii', 'binary_little_endian'] as const) {
-      expectRefused(tinyPly(format, quad, [[0, 1, 2], [0, 1]]), /PLY element face 1 \((line|byte) \d+\), property vertex_indices: a face needs at least 3 vertices \(the list has 2\)/);
-      expectRefused(tinyPly(format, quad, [[3]]), /PLY element face 0 .*a face needs at least 3 vertices \(the list has 1\)/);
+      expectRefused(
+        tinyPly(format, quad, [
+          [0, 1, 2],
+          [0, 1],
+        ]),
+        /PLY element face 1 \((line|byte) \d+\), property vertex_indices: a face needs at least 3 vertices \(the list has 2\)/,
+      );
+      expectRefused(
+        tinyPly(format, quad, [[3]]),
+        /PLY element face 0 .*a face needs at least 3 vertices \(the list has 1\)/,
+      );
     }
     expectRefused(utf8('v 0 0 0\nv 1 0 0\nf 1 2\n'), /^OBJ line 3: a face needs at least 3 vertices \(found 2\)$/);
   });
 
   test('a list count larger than the data', () => {
     const text = new TextDecoder().decode(tinyPly('ascii', quad, [[0, 1, 2]]));
-    expectRefused(utf8(text.replace(/3 0 1 2\n$/, '5 0 1 2\n')), /^PLY element face 0 \(line 16\), property vertex_indices: the list says 5 values, but the line ends after 3$/);
+    expectRefused(
+      utf8(text.replace(/3 0 1 2\n$/, '5 0 1 2\n')),
+      /^PLY element face 0 \(line 16\), property vertex_indices: the list says 5 values, but the line ends after 3$/,
+    );
     const bin = tinyPly('binary_little_endian', quad, [[0, 1, 2]]);
     bin[bin.length - 13] = 200; // the count byte of the only face
-    expectRefused(bin, /PLY element face 0 \(byte \d+\), property vertex_indices: the list says 200 values, but the file ends after 3 \(truncated\?\)/);
+    expectRefused(
+      bin,
+      /PLY element face 0 \(byte \d+\), property vertex_indices: the list says 200 values, but the file ends after 3 \(truncated\?\)/,
+    );
   });
 
   test('more data than the header declares', () => {
     const text = new TextDecoder().decode(tinyPly('ascii', quad, [[0, 1, 2]]));
-    expectRefused(utf8(text.replace('1 0 0\n', '1 0 0 7\n')), /^PLY element vertex 1 \(line 13\): more values than the header declares \('7'\)$/);
-    expectRefused(utf8(text + '3 0 1 3\n'), /^PLY line 17: data follows the last element \(are the header's counts right\?\)/);
+    expectRefused(
+      utf8(text.replace('1 0 0\n', '1 0 0 7\n')),
+      /^PLY element vertex 1 \(line 13\): more values than the header declares \('7'\)$/,
+    );
+    expectRefused(
+      utf8(`${text}3 0 1 3\n`),
+      /^PLY line 17: data follows the last element \(are the header's counts right\?\)/,
+    );
     const bin = tinyPly('binary_little_endian', quad, [[0, 1, 2]]);
     expectRefused(new Uint8Array([...bin, 1, 2, 3]), /PLY byte \d+: data follows the last element/);
   });
 
   test('face index out of range: the index and the valid range', () => {
-    expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 40\n'), /^OBJ line 4: face index 40 is out of range \(the file has 3 vertices before this line: 1..3, or -1..-3 counting back\)$/);
-    expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n'), /^OBJ line 4: face index -4 is out of range \(the file has 3 vertices/);
-    expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n'), /^OBJ line 4: face index 0 is invalid \(OBJ counts from 1\)$/);
-    expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n'), /^OBJ line 5: texture coordinate index 2 is out of range \(the file has 1 texture coordinates/);
-    expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n'), /^OBJ line 4: normal index 1 is out of range \(the file has no normals before this line\)$/);
+    expectRefused(
+      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 40\n'),
+      /^OBJ line 4: face index 40 is out of range \(the file has 3 vertices before this line: 1..3, or -1..-3 counting back\)$/,
+    );
+    expectRefused(
+      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n'),
+      /^OBJ line 4: face index -4 is out of range \(the file has 3 vertices/,
+    );
+    expectRefused(
+      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n'),
+      /^OBJ line 4: face index 0 is invalid \(OBJ counts from 1\)$/,
+    );
+    expectRefused(
+      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n'),
+      /^OBJ line 5: texture coordinate index 2 is out of range \(the file has 1 texture coordinates/,
+    );
+    expectRefused(
+      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n'),
+      /^OBJ line 4: normal index 1 is out of range \(the file has no normals before this line\)$/,
+    );
     for (const format of ['ascii', 'binary_big_endian'] as const) {
-      expectRefused(tinyPly(format, quad, [[0, 1, 7]]), /PLY element face 0 \((line|byte) \d+\), property vertex_indices: vertex index 7 is out of range \(the file has 4 vertices: 0..3\)/);
-      expectRefused(tinyPly(format, quad, [[0, -1, 2]]), /vertex index -1 is out of range \(the file has 4 vertices: 0..3\)/);
+      expectRefused(
+        tinyPly(format, quad, [[0, 1, 7]]),
+        /PLY element face 0 \((line|byte) \d+\), property vertex_indices: vertex index 7 is out of range \(the file has 4 vertices: 0..3\)/,
+      );
+      expectRefused(
+        tinyPly(format, quad, [[0, -1, 2]]),
+        /vertex index -1 is out of range \(the file has 4 vertices: 0..3\)/,
+      );
       expectRefused(tinyPly(format, [], [[0, 1, 2]]), /vertex index 0 is out of range \(the file has no vertices\)/);
     }
   });
 
   test('NaN or infinity, in text and in binary floats', () => {
     for (const word of ['nan', 'NaN', 'inf', '-Infinity', '1.#INF', '-1.#IND']) {
-      expectRefused(utf8(`v 0 0 0\nv 1 ${word} 0\nv 0 1 0\nf 1 2 3\n`), new RegExp(`^OBJ line 2: not a finite number \\('${word.replace(/[.#]/g, '\\$&')}'\\)$`));
+      expectRefused(
+        utf8(`v 0 0 0\nv 1 ${word} 0\nv 0 1 0\nf 1 2 3\n`),
+        new RegExp(`^OBJ line 2: not a finite number \\('${word.replace(/[.#]/g, '\\$&')}'\\)$`),
+      );
     }
     const text = new TextDecoder().decode(tinyPly('ascii', quad, [[0, 1, 2]]));
-    expectRefused(utf8(text.replace('1 1 0\n', '1 nan 0\n')), /^PLY element vertex 2 \(line 14\), property y: not a finite number \('nan'\)$/);
-    for (const [value, shown] of [[NaN, 'nan'], [Infinity, 'inf'], [-Infinity, '-inf']] as const) {
+    expectRefused(
+      utf8(text.replace('1 1 0\n', '1 nan 0\n')),
+      /^PLY element vertex 2 \(line 14\), property y: not a finite number \('nan'\)$/,
+    );
+    for (const [value, shown] of [
+      [NaN, 'nan'],
+      [Infinity, 'inf'],
+      [-Infinity, '-inf'],
+    ] as const) {
       for (const format of ['binary_little_endian', 'binary_big_endian'] as const) {
         const rows = quad.map((r) => [...r]);
         rows[3][2] = value;
-        expectRefused(tinyPly(format, rows, [[0, 1, 2]]), new RegExp(`^PLY element vertex 3 \\(byte \\d+\\), property z: not a finite number \\(${shown}\\)$`));
+        expectRefused(
+          tinyPly(format, rows, [[0, 1, 2]]),
+          new RegExp(`^PLY element vertex 3 \\(byte \\d+\\), property z: not a finite number \\(${shown}\\)$`),
+        );
       }
     }
-    expectRefused(utf8('v 0 0 1e39\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'), /^OBJ line 1: too large for a 32-bit float \('1e39'\)$/);
+    expectRefused(
+      utf8('v 0 0 1e39\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'),
+      /^OBJ line 1: too large for a 32-bit float \('1e39'\)$/,
+    );
     expectRefused(utf8('v 0 0 1e999\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'), /^OBJ line 1: out of range \('1e999'\)$/);
   });
 
@@ -434,56 +619,119 @@ describe('malformed files are refused with the place and the reason', () => {
   test('non-numeric tokens', () => {
     expectRefused(utf8('v 1 2 x\n'), /^OBJ line 1: not a number \('x'\)$/);
     expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5 abc\n'), /^OBJ line 4: not a number \('abc'\)$/);
-    expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3x\n'), /^OBJ line 4: bad face vertex '3x' \(expected v, v\/vt, v\/\/vn or v\/vt\/vn\)$/);
+    expectRefused(
+      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3x\n'),
+      /^OBJ line 4: bad face vertex '3x' \(expected v, v\/vt, v\/\/vn or v\/vt\/vn\)$/,
+    );
     expectRefused(utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2/1/1/1 3\n'), /^OBJ line 4: bad face vertex '2\/1\/1\/1'/);
     expectRefused(utf8('v 1 2\n'), /^OBJ line 1: a vertex is x y z, x y z w or x y z r g b \(found 2 numbers\)$/);
     expectRefused(utf8('v 1 2 3 0.5 0.5 2\n'), /^OBJ line 1: colour 2 is outside 0..1$/);
     const text = new TextDecoder().decode(tinyPly('ascii', quad, [[0, 1, 2]]));
-    expectRefused(utf8(text.replace('1 1 0\n', '1 abc 0\n')), /^PLY element vertex 2 \(line 14\), property y: not a number \('abc'\)$/);
-    expectRefused(utf8(text.replace('3 0 1 2', '3 0 1.5 2')), /^PLY element face 0 \(line 16\), property vertex_indices: not an integer \('1.5'\)$/);
-    expectRefused(utf8(text.replace('3 0 1 2', '300 0 1 2')), /^PLY element face 0 \(line 16\), property vertex_indices: out of range \('300'\) for uchar$/);
+    expectRefused(
+      utf8(text.replace('1 1 0\n', '1 abc 0\n')),
+      /^PLY element vertex 2 \(line 14\), property y: not a number \('abc'\)$/,
+    );
+    expectRefused(
+      utf8(text.replace('3 0 1 2', '3 0 1.5 2')),
+      /^PLY element face 0 \(line 16\), property vertex_indices: not an integer \('1.5'\)$/,
+    );
+    expectRefused(
+      utf8(text.replace('3 0 1 2', '300 0 1 2')),
+      /^PLY element face 0 \(line 16\), property vertex_indices: out of range \('300'\) for uchar$/,
+    );
   });
 
   test('absurd counts are refused before anything is allocated', () => {
-    expectRefused(tinyPly('ascii', quad, [[0, 1, 2]], { vertex: 4000000000 }), /^PLY header line 5: element vertex 4000000000 needs at least 6 bytes each, but only \d+ bytes follow the header/);
-    expectRefused(tinyPly('binary_little_endian', quad, [[0, 1, 2]], { face: 4000000000 }), /^PLY header line 9: element face 4000000000 needs at least 1 byte each/);
+    expectRefused(
+      tinyPly('ascii', quad, [[0, 1, 2]], { vertex: 4000000000 }),
+      /^PLY header line 5: element vertex 4000000000 needs at least 6 bytes each, but only \d+ bytes follow the header/,
+    );
+    expectRefused(
+      tinyPly('binary_little_endian', quad, [[0, 1, 2]], { face: 4000000000 }),
+      /^PLY header line 9: element face 4000000000 needs at least 1 byte each/,
+    );
     // A body that could hold them, but more vertices than a model may have: 2^24 + 1
     // vertices of three 1-byte coordinates, 48 MiB of zeros (a 50 KB gzip).
     const n = 2 ** 24 + 1;
-    const header = utf8(`ply\nformat binary_little_endian 1.0\nelement vertex ${n}\nproperty char x\nproperty char y\nproperty char z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n`);
+    const header = utf8(
+      `ply\nformat binary_little_endian 1.0\nelement vertex ${n}\nproperty char x\nproperty char y\nproperty char z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n`,
+    );
     const body = new Uint8Array(header.length + 3 * n);
     body.set(header);
-    expectRefused(gzip(body), /^PLY header line 3: element vertex 16777217 is more than the 16777216 vertices a model may have$/);
+    expectRefused(
+      gzip(body),
+      /^PLY header line 3: element vertex 16777217 is more than the 16777216 vertices a model may have$/,
+    );
   });
 
   test('a file with no triangles', () => {
-    expectRefused(utf8('# only vertices\nv 0 0 0\nv 1 0 0\nv 0 1 0\n'), /^OBJ: the file has no faces \('f' lines\), so no triangles$/);
+    expectRefused(
+      utf8('# only vertices\nv 0 0 0\nv 1 0 0\nv 0 1 0\n'),
+      /^OBJ: the file has no faces \('f' lines\), so no triangles$/,
+    );
     expectRefused(tinyPly('ascii', quad, []), /^PLY: element face is empty, so the file has no triangles$/);
-    const noFace = 'ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n';
+    const noFace =
+      'ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n';
     expectRefused(utf8(noFace), /^PLY header: no element face, so the file has no triangles$/);
   });
 
   test('unknown PLY formats, types, keywords; headers that break the rules', () => {
     const text = new TextDecoder().decode(tinyPly('ascii', quad, [[0, 1, 2]]));
-    expectRefused(utf8(text.replace('format ascii 1.0', 'format binary_middle_endian 1.0')), /^PLY header line 2: unknown format 'binary_middle_endian'/);
-    expectRefused(utf8(text.replace('format ascii 1.0', 'format ascii 2.0')), /^PLY header line 2: unsupported version '2.0' \(only 1.0\)$/);
-    expectRefused(utf8(text.replace('property float y', 'property flaot y')), /^PLY header line 7: unknown property type 'flaot'$/);
-    expectRefused(utf8(text.replace('list uchar int', 'list float int')), /^PLY header line 10: list count type 'float' is not an integer type$/);
-    expectRefused(utf8(text.replace('list uchar int', 'list uchar float')), /^PLY header line 10: property vertex_indices has type float; indices must be integers$/);
-    expectRefused(utf8(text.replace('comment made', 'commentary made')), /^PLY header line 3: unknown keyword 'commentary'$/);
-    expectRefused(utf8(text.replace('property float z', 'property float w')), /^PLY header line 5: element vertex needs scalar properties x, y and z$/);
-    expectRefused(utf8(text.replace('element vertex 4', 'element vertex four')), /^PLY header line 5: element vertex has count 'four', not a count$/);
-    expectRefused(utf8(text.replace('property float z', 'property float y')), /^PLY header line 8: a second property y in element vertex$/);
-    expectRefused(utf8(text.replace('end_header\n', 'end_headr\n').split('\n').slice(0, 11).join('\n')), /^PLY header line 11: unknown keyword 'end_headr'$/);
+    expectRefused(
+      utf8(text.replace('format ascii 1.0', 'format binary_middle_endian 1.0')),
+      /^PLY header line 2: unknown format 'binary_middle_endian'/,
+    );
+    expectRefused(
+      utf8(text.replace('format ascii 1.0', 'format ascii 2.0')),
+      /^PLY header line 2: unsupported version '2.0' \(only 1.0\)$/,
+    );
+    expectRefused(
+      utf8(text.replace('property float y', 'property flaot y')),
+      /^PLY header line 7: unknown property type 'flaot'$/,
+    );
+    expectRefused(
+      utf8(text.replace('list uchar int', 'list float int')),
+      /^PLY header line 10: list count type 'float' is not an integer type$/,
+    );
+    expectRefused(
+      utf8(text.replace('list uchar int', 'list uchar float')),
+      /^PLY header line 10: property vertex_indices has type float; indices must be integers$/,
+    );
+    expectRefused(
+      utf8(text.replace('comment made', 'commentary made')),
+      /^PLY header line 3: unknown keyword 'commentary'$/,
+    );
+    expectRefused(
+      utf8(text.replace('property float z', 'property float w')),
+      /^PLY header line 5: element vertex needs scalar properties x, y and z$/,
+    );
+    expectRefused(
+      utf8(text.replace('element vertex 4', 'element vertex four')),
+      /^PLY header line 5: element vertex has count 'four', not a count$/,
+    );
+    expectRefused(
+      utf8(text.replace('property float z', 'property float y')),
+      /^PLY header line 8: a second property y in element vertex$/,
+    );
+    expectRefused(
+      utf8(text.replace('end_header\n', 'end_headr\n').split('\n').slice(0, 11).join('\n')),
+      /^PLY header line 11: unknown keyword 'end_headr'$/,
+    );
     expectRefused(utf8(text.split('end_header')[0]), /^PLY header: the file ends before 'end_header' \(truncated\?\)$/);
     expectRefused(utf8(text.replace('format ascii 1.0\n', '')), /^PLY header: no 'format' line before 'end_header'$/);
     const shortColour = samplePly();
     shortColour[1].properties[8].type = 'short';
-    expectRefused(writePly('ascii', shortColour), /^PLY header line \d+: colour property red is short; colours must be uchar \(0..255\) or float \(0..1\)$/);
+    expectRefused(
+      writePly('ascii', shortColour),
+      /^PLY header line \d+: colour property red is short; colours must be uchar \(0..255\) or float \(0..1\)$/,
+    );
   });
 
   test('binary that is neither gzip nor PLY', () => {
-    expectRefused(new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13]), /^unknown format: the data is binary, but neither gzip nor PLY/);
+    expectRefused(
+      new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13]),
+      /^unknown format: the data is binary, but neither gzip nor PLY/,
+    );
   });
 
   test('gzip that inflates beyond the cap (a zip bomb)', () => {

@@ -21,7 +21,8 @@ beforeEach(() => {
   tree = fs.mkdtempSync(path.join(os.tmpdir(), 'easel-models-'));
   fs.mkdirSync(path.join(tree, 'models'));
   fs.copyFileSync(path.join(root, 'models/fetch.mjs'), path.join(tree, 'models/fetch.mjs'));
-  for (const f of ['spot.obj', 'spot_texture.png']) fs.copyFileSync(path.join(root, 'models', f), path.join(tree, 'models', f));
+  for (const f of ['spot.obj', 'spot_texture.png'])
+    fs.copyFileSync(path.join(root, 'models', f), path.join(tree, 'models', f));
   const manifest = JSON.parse(fs.readFileSync(path.join(root, 'models/manifest.json'), 'utf8'));
   manifest.models = manifest.models.filter((m: { name: string }) => m.name === 'spot');
   fs.writeFileSync(path.join(tree, 'models/manifest.json'), JSON.stringify(manifest));

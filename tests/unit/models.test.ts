@@ -31,8 +31,19 @@ interface ManifestModel {
 
 // The model names of docs/design.md ("The automation surface").
 const designNames = [
-  'tetrahedron', 'cube', 'cylinder', 'cone', 'sphere', 'torus', 'teapot',
-  'bunny', 'spot', 'dragon', 'dragon-202k', 'dragon-48k', 'dragon-11k',
+  'tetrahedron',
+  'cube',
+  'cylinder',
+  'cone',
+  'sphere',
+  'torus',
+  'teapot',
+  'bunny',
+  'spot',
+  'dragon',
+  'dragon-202k',
+  'dragon-48k',
+  'dragon-11k',
 ];
 
 const manifest = JSON.parse(fs.readFileSync(path.join(root, 'models/manifest.json'), 'utf8'));
@@ -82,12 +93,20 @@ describe('manifest', () => {
 
   test('keeps every model the offline machine cannot fetch in the repository', () => {
     for (const m of fileModels) {
-      if (FETCHED_MODELS.includes(m.name)) expect(m.sources!.every((s) => s.npm), m.name).toBe(true);
-      else expect(m.sources!.every((s) => s.repo), m.name).toBe(true);
+      if (FETCHED_MODELS.includes(m.name))
+        expect(
+          m.sources!.every((s) => s.npm),
+          m.name,
+        ).toBe(true);
+      else
+        expect(
+          m.sources!.every((s) => s.repo),
+          m.name,
+        ).toBe(true);
     }
   });
 
-  test('records the paper\'s triangle counts', () => {
+  test("records the paper's triangle counts", () => {
     expect(byName.get('teapot')!.triangles).toBe(2256);
     expect(byName.get('bunny')!.sources![0].triangles).toBe(69451);
     expect(byName.get('spot')!.sources![0].triangles).toBe(5856);
@@ -110,7 +129,10 @@ describe('web/public/models', () => {
   });
 
   test('holds nothing but the listed files and the index', () => {
-    const listed = modelIndex().flatMap((e) => [e.url, e.texture]).filter(Boolean).map((u) => path.basename(u!));
+    const listed = modelIndex()
+      .flatMap((e) => [e.url, e.texture])
+      .filter(Boolean)
+      .map((u) => path.basename(u!));
     expect(fs.readdirSync(modelsDir).sort()).toEqual(['index.json', ...listed].sort());
   });
 

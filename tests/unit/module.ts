@@ -2,12 +2,13 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import type { EaselModule } from '../../web/src/engine/easel-module';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const root = path.resolve(here, '../..');
 export const wasmDir = path.join(root, 'web/public/wasm');
 
-export type EaselModule = any; // the Emscripten module: _easel_* exports and HEAP views
+export type { EaselModule };
 
 export async function loadModule(): Promise<EaselModule> {
   const { default: factory } = await import(path.join(wasmDir, 'easel.mjs'));

@@ -23,7 +23,7 @@ const kTimeoutMs = 15 * 60_000;
 // Keeps the end of a long output, where the summary and any sanitizer report are.
 function tail(text: string, lines = 400): string {
   const all = text.split('\n');
-  return all.length <= lines ? text : `... (${all.length - lines} lines before)\n` + all.slice(-lines).join('\n');
+  return all.length <= lines ? text : `... (${all.length - lines} lines before)\n${all.slice(-lines).join('\n')}`;
 }
 
 describe('native stress check', () => {
@@ -61,7 +61,11 @@ describe('native stress check', () => {
       fs.closeSync(fd);
       const output = fs.readFileSync(log, 'utf8');
       fs.rmSync(log, { force: true });
-      const how = run.error ? `${run.error.message}` : run.signal ? `signal ${run.signal}` : `exit status ${run.status}`;
+      const how = run.error
+        ? `${run.error.message}`
+        : run.signal
+          ? `signal ${run.signal}`
+          : `exit status ${run.status}`;
       expect(run.status, `native check failed (${how}):\n${tail(output)}`).toBe(0);
       expect(output, `sanitizer report in the output:\n${tail(output)}`).not.toMatch(/runtime error:|Sanitizer/);
       expect(output).toMatch(/^OK: \d+ checks, 0 failed/m);

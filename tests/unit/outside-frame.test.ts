@@ -4,8 +4,8 @@
 // shading, on the real module.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EaselCore } from '../../web/src/engine/core';
-import { StageFrame } from '../../web/src/engine/stage-frame';
-import { faceAttributes, glMode } from '../../web/src/engine/webgl2-raster';
+import { StageFrame } from '../../web/src/engine/worker/stage-frame';
+import { faceAttributes, glMode } from '../../web/src/engine/baselines/webgl2-raster';
 import { loadModule } from './module';
 
 let core: EaselCore;
@@ -43,7 +43,8 @@ describe('an outside frame', () => {
 
   it('says when the list or the texture changed, and which sampler to use', () => {
     const m = core.module;
-    const list = m._easel_scene_version(0), texture = m._easel_scene_version(1);
+    const list = m._easel_scene_version(0),
+      texture = m._easel_scene_version(1);
     core.set({ shading: 'phong' });
     expect(m._easel_scene_version(0)).toBe(list); // options are not the list
     core.makeTexture('bricks', 64);
@@ -65,7 +66,9 @@ describe('the WebGL2 layouts', () => {
     expect(Array.from(f.position.slice(9, 18))).toEqual([0, 0, 0, 0, 0, 6, 2, 0, 0]);
     for (let corner = 0; corner < 3; corner++) {
       expect(Array.from(f.normal.slice(3 * corner, 3 * corner + 3))).toEqual([0, 0, 6]); // (2,0,0) x (0,3,0)
-      expect(Array.from(f.centroid.slice(3 * corner, 3 * corner + 3)).map((v) => +v.toFixed(6))).toEqual([0.666667, 1, 0]);
+      expect(Array.from(f.centroid.slice(3 * corner, 3 * corner + 3)).map((v) => +v.toFixed(6))).toEqual([
+        0.666667, 1, 0,
+      ]);
       expect(Array.from(f.normal.slice(9 + 3 * corner, 12 + 3 * corner))).toEqual([0, 12, 0]); // (0,0,6) x (2,0,0)
     }
     expect(Array.from(f.albedo.slice(9, 12)).map((v) => +v.toFixed(6))).toEqual([0.666667, 0.666667, 0.333333]);

@@ -3,17 +3,42 @@
 // use on the real StageFrame, and nothing that is not there.
 import { beforeAll, describe, expect, it } from 'vitest';
 import declarations from '../../web/src/panel/frame.d.ts?raw';
-import { findMember, frameNames, memberAccessBefore, membersOf, parseDeclarations, resolveChain, wordAt } from '../../web/src/panel/frame-docs';
+import {
+  findMember,
+  frameNames,
+  memberAccessBefore,
+  membersOf,
+  parseDeclarations,
+  resolveChain,
+  wordAt,
+} from '../../web/src/panel/frame-docs';
 import { EaselCore } from '../../web/src/engine/core';
-import { StageFrame } from '../../web/src/engine/stage-frame';
+import { StageFrame } from '../../web/src/engine/worker/stage-frame';
 import { loadModule } from './module';
 
 const table = parseDeclarations(declarations);
 
 // What StageFrame has that a stage does not use: the stage slot's refresh and the
 // private plumbing over the module's memory.
-const INTERNAL = new Set(['constructor', 'refresh', 'core', 'm', 'memory', 'pointers', 'scratch', 'scratchView',
-  'lengthOf', 'take', 'resize', 'takeFramebuffer', 'takeTexture', 'readObjects', 'readCamera', 'view', 'f32']);
+const INTERNAL = new Set([
+  'constructor',
+  'refresh',
+  'core',
+  'm',
+  'memory',
+  'pointers',
+  'scratch',
+  'scratchView',
+  'lengthOf',
+  'take',
+  'resize',
+  'takeFramebuffer',
+  'takeTexture',
+  'readObjects',
+  'readCamera',
+  'view',
+  'f32',
+]);
 
 describe('frame.d.ts', () => {
   let frame: StageFrame;
@@ -29,7 +54,14 @@ describe('frame.d.ts', () => {
   it('reads the stage signature and every interface', () => {
     expect(table.root).toBe('StageFrame');
     expect(table.stageDoc).toMatch(/once per frame/);
-    expect([...table.interfaces.keys()]).toEqual(['StageFrame', 'StageCamera', 'StageMaterial', 'StageLight', 'StageObject', 'PixelFault']);
+    expect([...table.interfaces.keys()]).toEqual([
+      'StageFrame',
+      'StageCamera',
+      'StageMaterial',
+      'StageLight',
+      'StageObject',
+      'PixelFault',
+    ]);
   });
 
   it('documents every field and method of the real StageFrame, and only those', () => {
@@ -42,7 +74,12 @@ describe('frame.d.ts', () => {
 
   it('documents the camera, material, lights and objects as they are', () => {
     const check = (name: string, value: object) =>
-      expect(table.interfaces.get(name)!.map((m) => m.name).sort()).toEqual(Object.keys(value).sort());
+      expect(
+        table.interfaces
+          .get(name)!
+          .map((m) => m.name)
+          .sort(),
+      ).toEqual(Object.keys(value).sort());
     check('StageCamera', frame.camera);
     check('StageMaterial', frame.material);
     check('StageObject', frame.objects[0]);

@@ -5,7 +5,7 @@
 // float-versus-double rounding (a vertex snapped one 1/256 pixel the other way).
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EaselCore, STAGES, type StageName } from '../../web/src/engine/core';
-import { StageFrame } from '../../web/src/engine/stage-frame';
+import { StageFrame } from '../../web/src/engine/worker/stage-frame';
 import { loadModule } from './module';
 import { modelBytes } from './model-files';
 
@@ -78,7 +78,6 @@ function compare(student: Uint8ClampedArray, reference: Uint8ClampedArray): Diff
   return d;
 }
 
-
 interface Scene {
   name: string;
   load: () => void;
@@ -116,9 +115,15 @@ function setScene(scene: Scene, options: Options): void {
   const r = Math.hypot(b[3] - b[0], b[4] - b[1], b[5] - b[2]) / 2;
   const c = [(b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2];
   core.set({
-    ...options, width: 320, height: 240, raster: 'halfspace', debug: 'none', background: [0, 0, 0],
+    ...options,
+    width: 320,
+    height: 240,
+    raster: 'halfspace',
+    debug: 'none',
+    background: [0, 0, 0],
     camera: {
-      eye: scene.eye.map((x, k) => c[k] + x * r), target: c,
+      eye: scene.eye.map((x, k) => c[k] + x * r),
+      target: c,
       ...(scene.near ? { near: scene.near * r, far: 6 * r } : {}),
     },
   });
@@ -158,7 +163,9 @@ describe('the raster starter', () => {
 // in doubles here and in floats in C++ rounds to the other byte. The bounds keep
 // that, with room for a few more such pixels: coverage differs on under 0.1% of
 // the covered pixels, the mean colour by under 0.01 of a level, no pixel by more than 2.
-const COVERAGE = 0.001, MEAN_COLOR = 0.01, MAX_COLOR = 2;
+const COVERAGE = 0.001,
+  MEAN_COLOR = 0.01,
+  MAX_COLOR = 2;
 
 function expectClose(d: Difference): void {
   expect(d.coverage / d.covered).toBeLessThan(COVERAGE);
@@ -211,11 +218,13 @@ describe('the helpers starter', () => {
         expect(sum).toBeCloseTo(r === c ? 1 : 0, 12);
       }
     // A mirror keeps normals pointing out: the inverse transpose of diag(-1, 1, 1) is itself.
-    expect(helpers.normalMatrix(new Array(9), [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).map((x: number) => x + 0))
-      .toEqual([-1, 0, 0, 0, 1, 0, 0, 0, 1]);
+    expect(
+      helpers.normalMatrix(new Array(9), [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).map((x: number) => x + 0),
+    ).toEqual([-1, 0, 0, 0, 1, 0, 0, 0, 1]);
     // Flattened by a scale of 0 along y: normals all go along y, as in the reference stage.
-    expect(helpers.normalMatrix(new Array(9), [1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).map((x: number) => x + 0))
-      .toEqual([0, 0, 0, 0, 1, 0, 0, 0, 0]);
+    expect(
+      helpers.normalMatrix(new Array(9), [1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]).map((x: number) => x + 0),
+    ).toEqual([0, 0, 0, 0, 1, 0, 0, 0, 0]);
   });
   it('lights as the reference does: ambient only from behind, a capped highlight in front', () => {
     const material = { ambient: 0.1, diffuse: 0.8, specular: 0.5, shininess: 8 };

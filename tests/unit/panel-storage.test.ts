@@ -1,18 +1,30 @@
 // Autosave: every edit is saved within a second, per lab and tab; a flush saves at once.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { AutoSaver, SAVE_DELAY_MS, clearCode, loadCode, saveCode, storageKey, type KeyValueStore } from '../../web/src/panel/storage';
+import {
+  AutoSaver,
+  SAVE_DELAY_MS,
+  clearCode,
+  loadCode,
+  saveCode,
+  storageKey,
+  type KeyValueStore,
+} from '../../web/src/panel/storage';
 
 class MemoryStore implements KeyValueStore {
   readonly map = new Map<string, string>();
   writes = 0;
   full = false;
-  getItem(k: string) { return this.map.get(k) ?? null; }
+  getItem(k: string) {
+    return this.map.get(k) ?? null;
+  }
   setItem(k: string, v: string) {
     if (this.full) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
     this.writes++;
     this.map.set(k, v);
   }
-  removeItem(k: string) { this.map.delete(k); }
+  removeItem(k: string) {
+    this.map.delete(k);
+  }
 }
 
 describe('storage', () => {
@@ -73,7 +85,17 @@ describe('storage', () => {
   });
 
   it('reads nothing, rather than failing, when storage is off', () => {
-    const off: KeyValueStore = { getItem() { throw new Error('denied'); }, setItem() { throw new Error('denied'); }, removeItem() { throw new Error('denied'); } };
+    const off: KeyValueStore = {
+      getItem() {
+        throw new Error('denied');
+      },
+      setItem() {
+        throw new Error('denied');
+      },
+      removeItem() {
+        throw new Error('denied');
+      },
+    };
     expect(loadCode(off, 'demo', 'raster')).toBeNull();
     expect(saveCode(off, 'demo', 'raster', 'x')).toMatch(/denied/);
   });

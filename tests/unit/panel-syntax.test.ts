@@ -28,13 +28,21 @@ describe('checkSource', () => {
 
   it('wants the stage as the default export, a function', () => {
     expect(checkSource('export function stage(frame) {}', 'stage')!.message).toMatch(/must be the default export/);
-    expect(checkSource('export default 42;', 'stage')).toMatchObject({ line: 1, column: 1, message: expect.stringMatching(/must be a function/) });
+    expect(checkSource('export default 42;', 'stage')).toMatchObject({
+      line: 1,
+      column: 1,
+      message: expect.stringMatching(/must be a function/),
+    });
     expect(checkSource('function s(f) {}\nexport default s;', 'stage')).toBeNull();
   });
 
   it('lets a stage import only ./helpers.js, and helpers.js nothing', () => {
     expect(checkSource("import { dot } from './helpers.js';\nexport default function s(f) {}", 'stage')).toBeNull();
-    expect(checkSource("import x from 'three';\nexport default function s(f) {}", 'stage')).toMatchObject({ line: 1, column: 1, message: expect.stringMatching(/only from '\.\/helpers\.js'/) });
+    expect(checkSource("import x from 'three';\nexport default function s(f) {}", 'stage')).toMatchObject({
+      line: 1,
+      column: 1,
+      message: expect.stringMatching(/only from '\.\/helpers\.js'/),
+    });
     expect(checkSource("export * from './other.js';", 'helpers')!.message).toMatch(/cannot import/);
     expect(checkSource('export const a = 1;', 'helpers')).toBeNull();
   });

@@ -14,7 +14,8 @@ const rad = (d: number) => (d * Math.PI) / 180;
 
 // Rotation about one axis, applied to a point: the textbook matrices.
 function rotate(p: number[], axis: 0 | 1 | 2, degrees: number): number[] {
-  const c = Math.cos(rad(degrees)), s = Math.sin(rad(degrees));
+  const c = Math.cos(rad(degrees)),
+    s = Math.sin(rad(degrees));
   const [x, y, z] = p;
   if (axis === 0) return [x, c * y - s * z, s * y + c * z];
   if (axis === 1) return [c * x + s * z, y, -s * x + c * z];
@@ -44,7 +45,9 @@ function positionsAfter(last: 'object' | 'world' | 'view'): Float32Array {
 
 function expectClose(actual: ArrayLike<number>, expected: number[], digits = 4) {
   expect(actual.length).toBe(expected.length);
-  expected.forEach((e, i) => expect(actual[i]).toBeCloseTo(e, digits));
+  expected.forEach((e, i) => {
+    expect(actual[i]).toBeCloseTo(e, digits);
+  });
 }
 
 const tri = [1, 0, 0, 0, 2, 0, 0, 0, 3];
@@ -62,7 +65,9 @@ describe('object stage', () => {
 
   it('scales, then rotates about x, y, z, then translates', () => {
     loadTriangle(tri);
-    const scale = [2, 3, 0.5], rot = [30, -45, 60], move = [5, -2, 7];
+    const scale = [2, 3, 0.5],
+      rot = [30, -45, 60],
+      move = [5, -2, 7];
     core.setObjectTransform(0, { scale, rotate: rot, translate: move });
     // The given translation replaces the centring: it is the object's position.
     const expected = eachVertex(tri, (p) => {
@@ -102,7 +107,10 @@ describe('world stage', () => {
     // leaves it where it was put.
     core.setWorldTransform(0, {});
     core.setObjectTransform(0, { rotate: [0, 90, 0], translate: [3, 0, 0] });
-    expectClose(positionsAfter('world'), eachVertex(tri, (p) => add(rotate(p, 1, 90), [3, 0, 0])));
+    expectClose(
+      positionsAfter('world'),
+      eachVertex(tri, (p) => add(rotate(p, 1, 90), [3, 0, 0])),
+    );
   });
 });
 
@@ -124,7 +132,11 @@ describe('screen stage', () => {
     loadTriangle([0.5, 0, -1, 0, 0.25, -1, -0.3, -0.3, -2]);
     core.setObjectTransform(0, {});
     core.set({
-      width: 200, height: 200, cull: false, shading: 'flat', debug: 'none',
+      width: 200,
+      height: 200,
+      cull: false,
+      shading: 'flat',
+      debug: 'none',
       camera: { eye: [0, 0, 0], target: [0, 0, -1], fovY: 90, near: 0.1, far: 10 },
     });
     core.beginFrame(0);
@@ -152,9 +164,11 @@ function litPixels(): { lit: Set<number>; width: number } {
 
 // Point in a convex polygon (either winding), by the sign of every edge function.
 function inside(poly: number[][], x: number, y: number): boolean {
-  let pos = false, neg = false;
+  let pos = false,
+    neg = false;
   for (let i = 0; i < poly.length; i++) {
-    const [ax, ay] = poly[i], [bx, by] = poly[(i + 1) % poly.length];
+    const [ax, ay] = poly[i],
+      [bx, by] = poly[(i + 1) % poly.length];
     const e = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
     if (e > 1e-9) pos = true;
     if (e < -1e-9) neg = true;
@@ -163,16 +177,29 @@ function inside(poly: number[][], x: number, y: number): boolean {
 }
 
 describe('clipping', () => {
-  const W = 120, H = 90, near = 0.5;
+  const W = 120,
+    H = 90,
+    near = 0.5;
   const camera = { eye: [0, 0, 0], target: [0, 0, -1], fovY: 60, near, far: 50 };
   const f = 1 / Math.tan(rad(30));
-  const project = ([x, y, z]: number[]) => [((f * x * H) / W / -z / 2 + 0.5) * W, (0.5 - f * y / -z / 2) * H];
+  const project = ([x, y, z]: number[]) => [((f * x * H) / W / -z / 2 + 0.5) * W, (0.5 - (f * y) / -z / 2) * H];
 
   it('draws the part of a triangle in front of the near plane, and nothing outside its true projection', () => {
-    const a = [-1, -0.5, -3], b = [1.2, -0.6, -2], c = [0.2, 0.8, 1]; // c is behind the eye
+    const a = [-1, -0.5, -3],
+      b = [1.2, -0.6, -2],
+      c = [0.2, 0.8, 1]; // c is behind the eye
     loadTriangle([...a, ...b, ...c]);
     core.setObjectTransform(0, {});
-    core.set({ width: W, height: H, shading: 'flat', cull: false, zbuffer: true, debug: 'none', raster: 'halfspace', camera });
+    core.set({
+      width: W,
+      height: H,
+      shading: 'flat',
+      cull: false,
+      zbuffer: true,
+      debug: 'none',
+      raster: 'halfspace',
+      camera,
+    });
     const { lit } = litPixels();
     // The true visible part: the triangle cut by z = -near, then projected.
     const cut = (p: number[], q: number[]) => {
@@ -185,9 +212,12 @@ describe('clipping', () => {
       for (let x = 0; x < W; x++) {
         const isIn = inside(poly, x + 0.5, y + 0.5);
         // Pixel centres well inside must be lit; none outside may be (half a pixel of slack for snapping).
-        const nearEdge = [[-0.5, -0.5], [0.5, -0.5], [-0.5, 0.5], [0.5, 0.5]].some(
-          ([dx, dy]) => inside(poly, x + 0.5 + dx, y + 0.5 + dy) !== isIn,
-        );
+        const nearEdge = [
+          [-0.5, -0.5],
+          [0.5, -0.5],
+          [-0.5, 0.5],
+          [0.5, 0.5],
+        ].some(([dx, dy]) => inside(poly, x + 0.5 + dx, y + 0.5 + dy) !== isIn);
         if (nearEdge) continue;
         expect(lit.has(y * W + x), `pixel ${x},${y}`).toBe(isIn);
         if (isIn) inCount++;
@@ -205,7 +235,9 @@ describe('clipping', () => {
   });
 
   it('keeps a triangle with a vertex at w = 0 (in the eye plane) finite and inside its projection', () => {
-    const a = [-1, -1, -2], b = [1, -1, -2], c = [0, 1, 0]; // c at view z = 0: w = 0
+    const a = [-1, -1, -2],
+      b = [1, -1, -2],
+      c = [0, 1, 0]; // c at view z = 0: w = 0
     loadTriangle([...a, ...b, ...c]);
     core.setObjectTransform(0, {});
     core.set({ width: W, height: H, shading: 'gouraud', cull: false, camera });
@@ -217,8 +249,14 @@ describe('clipping', () => {
     };
     const poly = [a, b, cut(b, c), cut(a, c)].map(project);
     for (const i of lit) {
-      const x = (i % W) + 0.5, y = Math.floor(i / W) + 0.5;
-      const close = [[-1, -1], [1, -1], [-1, 1], [1, 1]].some(([dx, dy]) => inside(poly, x + dx, y + dy));
+      const x = (i % W) + 0.5,
+        y = Math.floor(i / W) + 0.5;
+      const close = [
+        [-1, -1],
+        [1, -1],
+        [-1, 1],
+        [1, 1],
+      ].some(([dx, dy]) => inside(poly, x + dx, y + dy));
       expect(close, `pixel ${x},${y} outside the projection`).toBe(true);
     }
     const depth = core.depth()!;
@@ -229,7 +267,14 @@ describe('clipping', () => {
 describe('streams', () => {
   it('allocates only what the shading needs', () => {
     core.loadShape('sphere');
-    core.set({ width: 64, height: 48, shading: 'flat', debug: 'none', zbuffer: true, camera: { eye: [0, 0, 4], target: [0, 0, 0] } });
+    core.set({
+      width: 64,
+      height: 48,
+      shading: 'flat',
+      debug: 'none',
+      zbuffer: true,
+      camera: { eye: [0, 0, 4], target: [0, 0, 0] },
+    });
     core.render();
     expect(core.stats().streams).not.toContain('normal');
     expect(core.stats().streams).not.toContain('uv');
@@ -257,7 +302,8 @@ describe('streams', () => {
 
   it('says what the streams and buffers hold, in bytes', () => {
     core.loadShape('sphere');
-    const V = core.module._easel_mesh_vertex_count(), pixels = 64 * 48;
+    const V = core.module._easel_mesh_vertex_count(),
+      pixels = 64 * 48;
     core.set({ width: 64, height: 48, shading: 'flat', zbuffer: true, camera: { eye: [0, 0, 4], target: [0, 0, 0] } });
     core.render();
     const flat = core.stats().streamBytes;
@@ -276,8 +322,15 @@ describe('streams', () => {
     core.loadShape('teapot', 6);
     for (const shading of ['flat', 'gouraud', 'phong', 'textured', 'bump', 'wireframe'] as const) {
       for (const zbuffer of [true, false]) {
-        core.set({ width: 160, height: 120, shading, zbuffer, cull: false, camera: { eye: [0.3, 1, 4], target: [0, 0, 0] } });
-        for (let i = 0; i < 3; i++) core.render(i % 2 as 0 | 1);
+        core.set({
+          width: 160,
+          height: 120,
+          shading,
+          zbuffer,
+          cull: false,
+          camera: { eye: [0.3, 1, 4], target: [0, 0, 0] },
+        });
+        for (let i = 0; i < 3; i++) core.render((i % 2) as 0 | 1);
         expect(core.stats().allocationsLastFrame, `${shading}, zbuffer ${zbuffer}`).toBe(0);
       }
     }
@@ -295,27 +348,62 @@ describe('streams', () => {
   });
 });
 
+describe('the frame clear', () => {
+  it('is timed on its own, apart from the setup: a framebuffer 100 times larger takes longer to clear', () => {
+    core.loadShape('cube');
+    const clear = (width: number, height: number) => {
+      core.set({ width, height, shading: 'flat', zbuffer: true });
+      let least = Infinity; // the least of a few frames: another process may hold the core in one
+      for (let k = 0; k < 5; k++) {
+        core.beginFrame(0);
+        least = Math.min(least, core.clearMs());
+        core.endFrame();
+      }
+      return least;
+    };
+    const small = clear(160, 120),
+      large = clear(1600, 1200);
+    expect(small).toBeGreaterThanOrEqual(0);
+    expect(large).toBeGreaterThan(4 * small);
+  });
+});
+
 describe('C API checks', () => {
   it('refuses bad options with a message naming the value', () => {
     expect(() => core.set({ shading: 'shiny' as never })).toThrow(/shading: 'shiny' is not one of/);
     expect(() => core.set({ width: 0 })).toThrow(/size 0x/);
     expect(() => core.set({ camera: { eye: [1, 1, 1], target: [1, 1, 1] } })).toThrow(/same point/);
     expect(() => core.set({ camera: { eye: [0, 0, 1], target: [0, 0, 0], up: [0, 0, 2] } })).toThrow(/parallel/);
-    expect(() => core.set({ camera: { eye: [0, 0, 1], target: [0, 0, 0], near: 5, far: 1 } })).toThrow(/0 < near < far/);
+    expect(() => core.set({ camera: { eye: [0, 0, 1], target: [0, 0, 0], near: 5, far: 1 } })).toThrow(
+      /0 < near < far/,
+    );
     expect(() => core.set({ camera: { eye: [0, NaN, 1], target: [0, 0, 0] } })).toThrow(/finite/);
+    // A long value is shown cut short, saying how much was left out.
+    const long = Array.from({ length: 12 }, (_, i) => i);
+    expect(() => core.set({ camera: { eye: long as never, target: [0, 0, 0] } })).toThrow(
+      'camera.eye: [0, 1, 2, 3, 4, 5, 6, 7, … (4 more)] is not',
+    );
   });
 
   it('refuses a bad mesh, names the element, and keeps the scene', () => {
     core.loadShape('cube');
     const positions = new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]);
-    expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1, 3]) })).toThrow(/indices\[2\] = 3 is past the last vertex/);
+    expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1, 3]) })).toThrow(
+      /indices\[2\] = 3 is past the last vertex/,
+    );
     const nan = positions.slice();
     nan[4] = NaN;
-    expect(() => core.loadMesh({ positions: nan, indices: new Uint32Array([0, 1, 2]) })).toThrow(/positions\[4\] is NaN \(vertex 1, y\)/);
-    expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1, 2]), colors: new Float32Array(9).fill(2) })).toThrow(/outside 0\.\.1/);
+    expect(() => core.loadMesh({ positions: nan, indices: new Uint32Array([0, 1, 2]) })).toThrow(
+      /positions\[4\] is NaN \(vertex 1, y\)/,
+    );
+    expect(() =>
+      core.loadMesh({ positions, indices: new Uint32Array([0, 1, 2]), colors: new Float32Array(9).fill(2) }),
+    ).toThrow(/outside 0\.\.1/);
     expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1]) })).toThrow(/multiple of 3/);
     const uvs = new Float32Array([0, 0, 3e38, 0, 0, 1]);
-    expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1, 2]), uvs })).toThrow(/uvs\[2\] = .* is beyond \+-1e6/);
+    expect(() => core.loadMesh({ positions, indices: new Uint32Array([0, 1, 2]), uvs })).toThrow(
+      /uvs\[2\] = .* is beyond \+-1e6/,
+    );
     expect(core.loadShape('cube').triangles).toBe(12);
     expect(core.module._easel_mesh_triangle_count()).toBe(12);
   });
@@ -334,7 +422,13 @@ describe('lighting', () => {
   const full = () => {
     core.loadShape('cube');
     core.set({
-      width: 32, height: 32, shading: 'flat', debug: 'none', cull: true, zbuffer: true, background: [0, 0, 0],
+      width: 32,
+      height: 32,
+      shading: 'flat',
+      debug: 'none',
+      cull: true,
+      zbuffer: true,
+      background: [0, 0, 0],
       camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 20 },
     });
   };
@@ -360,8 +454,14 @@ describe('lighting', () => {
 
   it('refuses bad lights and materials by name', () => {
     expect(() => core.set({ material: { albedo: [2, 0, 0] } })).toThrow(/albedo must be three numbers from 0 to 1/);
-    expect(() => core.set({ lights: [{ kind: 'directional', direction: [0, 0, 0] }] })).toThrow(/lights\[0\]: a directional light needs a nonzero direction/);
-    expect(() => core.set({ lights: Array(5).fill({ kind: 'point', position: [0, 0, 1] }) })).toThrow(/from 0 to 4 lights/);
-    expect(() => core.set({ lights: [{ kind: 'spot', position: [0, 0, 1] } as never] })).toThrow(/lights\[0\]\.kind: 'spot'/);
+    expect(() => core.set({ lights: [{ kind: 'directional', direction: [0, 0, 0] }] })).toThrow(
+      /lights\[0\]: a directional light needs a nonzero direction/,
+    );
+    expect(() => core.set({ lights: Array(5).fill({ kind: 'point', position: [0, 0, 1] }) })).toThrow(
+      /from 0 to 4 lights/,
+    );
+    expect(() => core.set({ lights: [{ kind: 'spot', position: [0, 0, 1] } as never] })).toThrow(
+      /lights\[0\]\.kind: 'spot'/,
+    );
   });
 });

@@ -3,10 +3,12 @@
 // Most use an orthographic camera that maps world units to pixels: a 64 x 64
 // target, the eye at (32, 32, 10) looking down -z, 64 units tall. Screen (sx, sy),
 // y down, is then world (sx, 64 - sy).
-import { EaselCore, type Options } from '../../web/src/engine/core';
+import { EaselCore } from '../../web/src/engine/core';
+import type { Options } from '../../web/src/engine/options';
 import { loadModule } from './module';
 
-export const W = 64, H = 64;
+export const W = 64,
+  H = 64;
 export let core: EaselCore;
 
 export async function init() {
@@ -14,13 +16,27 @@ export async function init() {
 }
 
 export const ORTHO = {
-  eye: [32, 32, 10], target: [32, 32, 0], up: [0, 1, 0],
-  projection: 'orthographic' as const, orthoHeight: 64, near: 1, far: 20,
+  eye: [32, 32, 10],
+  target: [32, 32, 0],
+  up: [0, 1, 0],
+  projection: 'orthographic' as const,
+  orthoHeight: 64,
+  near: 1,
+  far: 20,
 };
 
 export function setup(o: Options = {}) {
-  core.set({ width: W, height: H, shading: 'flat', raster: 'halfspace', zbuffer: true, cull: false,
-             debug: 'none', camera: ORTHO, ...o });
+  core.set({
+    width: W,
+    height: H,
+    shading: 'flat',
+    raster: 'halfspace',
+    zbuffer: true,
+    cull: false,
+    debug: 'none',
+    camera: ORTHO,
+    ...o,
+  });
 }
 
 /** A mesh given in screen pixels (x, y down, z towards the eye), placed as given. */

@@ -8,7 +8,11 @@ import { core, H, init, loadScreenMesh, ORTHO, pixel, setup, triangleColor, W } 
 
 beforeAll(init);
 
-interface Snapped { tris: Uint32Array; xy: Int32Array; count: number }
+interface Snapped {
+  tris: Uint32Array;
+  xy: Int32Array;
+  count: number;
+}
 
 function overdraw(raster: 'halfspace' | 'dda'): { counts: Uint16Array; snapped: Snapped; written: number } {
   core.set({ raster, debug: 'overdraw' });
@@ -28,18 +32,24 @@ function overdraw(raster: 'halfspace' | 'dda'): { counts: Uint16Array; snapped: 
 function expectedCoverage({ tris, xy, count }: Snapped): Uint16Array {
   const out = new Uint16Array(W * H);
   for (let t = 0; t < count; t++) {
-    const X = [0, 1, 2].map((i) => xy[2 * tris[3 * t + i]]), Y = [0, 1, 2].map((i) => xy[2 * tris[3 * t + i] + 1]);
+    const X = [0, 1, 2].map((i) => xy[2 * tris[3 * t + i]]),
+      Y = [0, 1, 2].map((i) => xy[2 * tris[3 * t + i] + 1]);
     const area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
     if (area === 0) continue;
     const s = Math.sign(area);
-    const x0 = Math.max(0, Math.floor(Math.min(...X) / 256) - 1), x1 = Math.min(W - 1, Math.ceil(Math.max(...X) / 256));
-    const y0 = Math.max(0, Math.floor(Math.min(...Y) / 256) - 1), y1 = Math.min(H - 1, Math.ceil(Math.max(...Y) / 256));
+    const x0 = Math.max(0, Math.floor(Math.min(...X) / 256) - 1),
+      x1 = Math.min(W - 1, Math.ceil(Math.max(...X) / 256));
+    const y0 = Math.max(0, Math.floor(Math.min(...Y) / 256) - 1),
+      y1 = Math.min(H - 1, Math.ceil(Math.max(...Y) / 256));
     for (let py = y0; py <= y1; py++)
       for (let px = x0; px <= x1; px++) {
-        const P = 256 * px + 128, Q = 256 * py + 128;
+        const P = 256 * px + 128,
+          Q = 256 * py + 128;
         let inside = true;
         for (let i = 0; i < 3 && inside; i++) {
-          const j = (i + 1) % 3, dx = s * (X[j] - X[i]), dy = s * (Y[j] - Y[i]);
+          const j = (i + 1) % 3,
+            dx = s * (X[j] - X[i]),
+            dy = s * (Y[j] - Y[i]);
           const e = dx * (Q - Y[i]) - dy * (P - X[i]);
           const nudged = e !== 0 ? e : dy !== 0 ? -dy : dx; // e + (-dy) d + dx d^2
           inside = nudged > 0;
@@ -64,15 +74,22 @@ function sum(a: ArrayLike<number>): number {
 
 // A quad of two triangles sharing the diagonal A-C, which passes through 13 pixel
 // centres (its direction is 12 * (2, 3) from a centre): the tie rule decides them.
-const QUAD = [[10.5, 7.5], [50.25, 15.75], [34.5, 43.5], [6.125, 30.375]];
+const QUAD = [
+  [10.5, 7.5],
+  [50.25, 15.75],
+  [34.5, 43.5],
+  [6.125, 30.375],
+];
 
 // A fan of n thin triangles about a non-integer centre, alternately wound.
 function fan(n: number, cx = 31.37, cy = 30.81, r = 27.3) {
   const points = [[cx, cy]];
-  for (let k = 0; k < n; k++) points.push([cx + r * Math.cos((2 * Math.PI * k) / n), cy + r * Math.sin((2 * Math.PI * k) / n)]);
+  for (let k = 0; k < n; k++)
+    points.push([cx + r * Math.cos((2 * Math.PI * k) / n), cy + r * Math.sin((2 * Math.PI * k) / n)]);
   const indices: number[] = [];
   for (let k = 0; k < n; k++) {
-    const a = 1 + k, b = 1 + ((k + 1) % n);
+    const a = 1 + k,
+      b = 1 + ((k + 1) % n);
     indices.push(...(k % 2 ? [0, a, b] : [0, b, a]));
   }
   return { points, indices };
@@ -81,8 +98,10 @@ function fan(n: number, cx = 31.37, cy = 30.81, r = 27.3) {
 // A jittered grid, each cell split along a random diagonal, random windings.
 function grid(seed: number) {
   let s = seed;
-  const rnd = () => ((s = (Math.imul(s, 1103515245) + 12345) >>> 0) / 2 ** 32);
-  const N = 8, points: number[][] = [], indices: number[] = [];
+  const rnd = () => (s = (Math.imul(s, 1103515245) + 12345) >>> 0) / 2 ** 32;
+  const N = 8,
+    points: number[][] = [],
+    indices: number[] = [];
   for (let j = 0; j <= N; j++)
     for (let i = 0; i <= N; i++) {
       const inner = i > 0 && i < N && j > 0 && j < N;
@@ -90,8 +109,20 @@ function grid(seed: number) {
     }
   for (let j = 0; j < N; j++)
     for (let i = 0; i < N; i++) {
-      const a = j * (N + 1) + i, b = a + 1, c = a + N + 1, d = c + 1;
-      const two = rnd() < 0.5 ? [[a, b, d], [a, d, c]] : [[a, b, c], [b, d, c]];
+      const a = j * (N + 1) + i,
+        b = a + 1,
+        c = a + N + 1,
+        d = c + 1;
+      const two =
+        rnd() < 0.5
+          ? [
+              [a, b, d],
+              [a, d, c],
+            ]
+          : [
+              [a, b, c],
+              [b, d, c],
+            ];
       for (const t of two) indices.push(...(rnd() < 0.5 ? t : [t[0], t[2], t[1]]));
     }
   return { points, indices };
@@ -100,7 +131,11 @@ function grid(seed: number) {
 describe('half-space coverage', () => {
   it('covers every pixel of a two-triangle quad exactly once, by the pixel-centre rule', () => {
     setup();
-    for (const indices of [[0, 1, 2, 0, 2, 3], [0, 2, 1, 0, 3, 2], [0, 1, 2, 2, 3, 0]]) {
+    for (const indices of [
+      [0, 1, 2, 0, 2, 3],
+      [0, 2, 1, 0, 3, 2],
+      [0, 1, 2, 2, 3, 0],
+    ]) {
       loadScreenMesh(QUAD, indices);
       const { counts, snapped, written } = overdraw('halfspace');
       // The vertices landed where they were put (they are multiples of 1/256).
@@ -131,9 +166,17 @@ describe('half-space coverage', () => {
     // 4 pixels per unit: four triangles thousands of pixels across meet on screen.
     // Their edge functions reach ~2^40 on screen, far past what 32 bits hold.
     setup({ camera: { ...ORTHO, eye: [8, 8, 10], target: [8, 8, 0], orthoHeight: 16 } });
-    const points = [[-1500.1, -1000.3], [1900.7, 20.2], [90.9, 1400.3], [-1260.6, 190.05], [7.3, 7.9]];
-    core.loadMesh({ positions: new Float32Array(points.flatMap(([x, y]) => [x, y, 0])),
-                    indices: new Uint32Array([0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4]) });
+    const points = [
+      [-1500.1, -1000.3],
+      [1900.7, 20.2],
+      [90.9, 1400.3],
+      [-1260.6, 190.05],
+      [7.3, 7.9],
+    ];
+    core.loadMesh({
+      positions: new Float32Array(points.flatMap(([x, y]) => [x, y, 0])),
+      indices: new Uint32Array([0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4]),
+    });
     core.setObjectTransform(0, { translate: [0, 0, 0] });
     for (const raster of ['halfspace', 'dda'] as const) {
       const { counts, snapped } = overdraw(raster);
@@ -145,7 +188,17 @@ describe('half-space coverage', () => {
   it('draws nothing for zero-area triangles', () => {
     setup();
     loadScreenMesh(
-      [[10.25, 10.5], [20.25, 20.5], [40.25, 40.5], [5.5, 5.5], [30.5, 9.5], [2.5, 50.5], [30.5, 50.5], [60.5, 50.5], [12.5, 12.5]],
+      [
+        [10.25, 10.5],
+        [20.25, 20.5],
+        [40.25, 40.5],
+        [5.5, 5.5],
+        [30.5, 9.5],
+        [2.5, 50.5],
+        [30.5, 50.5],
+        [60.5, 50.5],
+        [12.5, 12.5],
+      ],
       [0, 1, 2, 3, 3, 4, 5, 6, 7, 8, 8, 8, 2, 1, 0],
     );
     for (const raster of ['halfspace', 'dda'] as const) {
@@ -167,11 +220,15 @@ describe('DDA scanline coverage', () => {
       loadScreenMesh(points, indices);
       const exact = overdraw('halfspace').counts;
       const dda = overdraw('dda').counts;
-      let doubles = 0, gaps = 0, extra = 0, differ = 0;
+      let doubles = 0,
+        gaps = 0,
+        extra = 0,
+        differ = 0;
       const at = (c: Uint16Array, x: number, y: number) => (x < 0 || y < 0 || x >= W || y >= H ? 0 : c[y * W + x]);
       for (let y = 0; y < H; y++)
         for (let x = 0; x < W; x++) {
-          const e = exact[y * W + x], d = dda[y * W + x];
+          const e = exact[y * W + x],
+            d = dda[y * W + x];
           if (d > 1) doubles++;
           if (e && !d) gaps++;
           if (!e && d) extra++;
@@ -181,27 +238,40 @@ describe('DDA scanline coverage', () => {
           if (e === 1 && ring.every((c) => c === 1)) expect(d, `${name} hole at ${x},${y}`).toBeGreaterThanOrEqual(1);
           if (e === 0 && ring.every((c) => c === 0)) expect(d, `${name} spill at ${x},${y}`).toBe(0);
         }
-      console.log(`dda ${name}: ${doubles} double hits, ${gaps} gaps, ${extra} extra, ${differ} pixels differ from the exact rule`);
+      console.log(
+        `dda ${name}: ${doubles} double hits, ${gaps} gaps, ${extra} extra, ${differ} pixels differ from the exact rule`,
+      );
     }
   });
 });
 
-
 describe('z-buffer', () => {
   // Two triangles that pierce each other along x = 32: A rises towards +x (nearer the
   // eye), B falls. Left of the line B is in front, right of it A.
-  const A = [[4, 6, -2.8], [60, 6, 2.8], [32, 58, 0]];
-  const B = [[4, 10, 2.8], [60, 10, -2.8], [32, 60, 0]];
+  const A = [
+    [4, 6, -2.8],
+    [60, 6, 2.8],
+    [32, 58, 0],
+  ];
+  const B = [
+    [4, 10, 2.8],
+    [60, 10, -2.8],
+    [32, 60, 0],
+  ];
 
   for (const raster of ['halfspace', 'dda'] as const)
     it(`keeps the nearer surface on each side of the intersection (${raster})`, () => {
       setup({ raster, debug: 'triangles' });
-      for (const [first, second, idFirst] of [[A, B, 'A'], [B, A, 'B']] as const) {
+      for (const [first, second, idFirst] of [
+        [A, B, 'A'],
+        [B, A, 'B'],
+      ] as const) {
         loadScreenMesh([...first, ...second], [0, 1, 2, 3, 4, 5]);
         core.set({ debug: 'triangles' });
         core.render();
         const { rgba } = core.pixels();
-        const idA = idFirst === 'A' ? 0 : 1, idB = 1 - idA;
+        const idA = idFirst === 'A' ? 0 : 1,
+          idB = 1 - idA;
         for (let y = 16; y < 29; y++) {
           // columns inside both triangles on these rows
           for (const x of [18, 24, 31]) expect(pixel(rgba, x, y), `${x},${y}`).toBe(triangleColor(idB));
@@ -212,7 +282,17 @@ describe('z-buffer', () => {
 
   it('gives a pixel to the first triangle drawn when depths are equal', () => {
     setup({ debug: 'triangles' });
-    loadScreenMesh([[4, 4], [60, 8], [8, 60], [6, 6], [58, 4], [40, 58]], [0, 1, 2, 3, 4, 5]);
+    loadScreenMesh(
+      [
+        [4, 4],
+        [60, 8],
+        [8, 60],
+        [6, 6],
+        [58, 4],
+        [40, 58],
+      ],
+      [0, 1, 2, 3, 4, 5],
+    );
     for (const raster of ['halfspace', 'dda'] as const) {
       core.set({ raster });
       core.render();
@@ -240,12 +320,36 @@ describe('debug views', () => {
 describe('wireframe', () => {
   it('draws the edges one pixel wide and leaves the inside alone', () => {
     setup({ shading: 'wireframe' });
-    loadScreenMesh([[8.5, 8.5], [8.5, 56.5], [56.5, 8.5]], [0, 1, 2]);
+    loadScreenMesh(
+      [
+        [8.5, 8.5],
+        [8.5, 56.5],
+        [56.5, 8.5],
+      ],
+      [0, 1, 2],
+    );
     core.render();
     const { rgba } = core.pixels();
-    const line = 0xffd8e0e8, background = pixel(rgba, 2, 2);
-    for (const [x, y] of [[8, 8], [30, 8], [55, 8], [8, 30], [8, 55], [32, 32], [20, 44], [50, 14]])
+    const line = 0xffd8e0e8,
+      background = pixel(rgba, 2, 2);
+    for (const [x, y] of [
+      [8, 8],
+      [30, 8],
+      [55, 8],
+      [8, 30],
+      [8, 55],
+      [32, 32],
+      [20, 44],
+      [50, 14],
+    ])
       expect(pixel(rgba, x, y), `${x},${y}`).toBe(line);
-    for (const [x, y] of [[20, 20], [30, 9], [9, 30], [31, 31], [33, 33]]) expect(pixel(rgba, x, y), `${x},${y}`).toBe(background);
+    for (const [x, y] of [
+      [20, 20],
+      [30, 9],
+      [9, 30],
+      [31, 31],
+      [33, 33],
+    ])
+      expect(pixel(rgba, x, y), `${x},${y}`).toBe(background);
   });
 });

@@ -76,7 +76,8 @@ function signedVolume(mesh: MeshView): number {
 }
 
 function boxCentre(mesh: MeshView): Vec {
-  const lo: Vec = [Infinity, Infinity, Infinity], hi: Vec = [-Infinity, -Infinity, -Infinity];
+  const lo: Vec = [Infinity, Infinity, Infinity],
+    hi: Vec = [-Infinity, -Infinity, -Infinity];
   for (let v = 0; v < mesh.vertices; v++)
     for (let k = 0; k < 3; k++) {
       lo[k] = Math.min(lo[k], mesh.positions[3 * v + k]);
@@ -255,7 +256,9 @@ describe('teapot', () => {
       for (let v = 1; v < s.vertices; v++) if (p(v) > p(best)) best = v;
       return best;
     };
-    const top = extreme(1, 1), bottom = extreme(1, -1), handle = extreme(0, -1);
+    const top = extreme(1, 1),
+      bottom = extreme(1, -1),
+      handle = extreme(0, -1);
     expect(s.normals![3 * top + 1]).toBeGreaterThan(0.99); // the knob's top
     expect(s.normals![3 * bottom + 1]).toBeLessThan(-0.99); // the base
     expect(s.normals![3 * handle]).toBeLessThan(-0.9); // the back of the handle

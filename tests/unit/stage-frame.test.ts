@@ -3,7 +3,7 @@
 // reference, and the contract check after a stage that breaks the frame.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EaselCore, STAGES, type StageName } from '../../web/src/engine/core';
-import { StageFrame } from '../../web/src/engine/stage-frame';
+import { StageFrame } from '../../web/src/engine/worker/stage-frame';
 import raster from '../stages/raster-halfspace.js';
 import { loadModule } from './module';
 import { modelBytes } from './model-files';
@@ -42,17 +42,22 @@ function fail(c: EaselCore): never {
 function differing(a: Uint8ClampedArray, b: Uint8ClampedArray, tolerance = 0): number {
   let n = 0;
   for (let i = 0; i < a.length; i += 4)
-    if (Math.abs(a[i] - b[i]) > tolerance || Math.abs(a[i + 1] - b[i + 1]) > tolerance || Math.abs(a[i + 2] - b[i + 2]) > tolerance) n++;
+    if (
+      Math.abs(a[i] - b[i]) > tolerance ||
+      Math.abs(a[i + 1] - b[i + 1]) > tolerance ||
+      Math.abs(a[i + 2] - b[i + 2]) > tolerance
+    )
+      n++;
   return n;
 }
 
 /** Pixels covered in one picture and background in the other (the background is black here). */
 function coverageDiffers(a: Uint8ClampedArray, b: Uint8ClampedArray): number {
   let n = 0;
-  for (let i = 0; i < a.length; i += 4) if ((a[i] | a[i + 1] | a[i + 2]) === 0 !== ((b[i] | b[i + 1] | b[i + 2]) === 0)) n++;
+  for (let i = 0; i < a.length; i += 4)
+    if (((a[i] | a[i + 1] | a[i + 2]) === 0) !== ((b[i] | b[i + 1] | b[i + 2]) === 0)) n++;
   return n;
 }
-
 
 describe('a JavaScript raster stage', () => {
   const scenes: [string, () => void][] = [
@@ -72,7 +77,15 @@ describe('a JavaScript raster stage', () => {
         const b = core.bounds();
         const r = Math.hypot(b[3] - b[0], b[4] - b[1], b[5] - b[2]) / 2;
         const eye = [0.4, 0.5, 2.6].map((x) => x * r);
-        core.set({ ...options, width: 320, height: 240, raster: 'halfspace', debug: 'none', background: [0, 0, 0], camera: { eye, target: [0, 0, 0] } });
+        core.set({
+          ...options,
+          width: 320,
+          height: 240,
+          raster: 'halfspace',
+          debug: 'none',
+          background: [0, 0, 0],
+          camera: { eye, target: [0, 0, 0] },
+        });
         core.render(0);
         const reference = core.pixels().rgba;
         const student = renderWith('raster', raster, options);
@@ -87,32 +100,57 @@ describe('a JavaScript raster stage', () => {
 describe('the contract check after a JavaScript stage', () => {
   const setup = () => {
     core.loadShape('cube');
-    core.set({ width: 64, height: 48, shading: 'flat', zbuffer: true, cull: true, raster: 'halfspace', camera: { eye: [2, 2, 3], target: [0, 0, 0] } });
+    core.set({
+      width: 64,
+      height: 48,
+      shading: 'flat',
+      zbuffer: true,
+      cull: true,
+      raster: 'halfspace',
+      camera: { eye: [2, 2, 3], target: [0, 0, 0] },
+    });
   };
   const options = { shading: 'flat', zbuffer: true, cull: true };
 
   it('names the stream and the element of a NaN position', () => {
     setup();
-    expect(() => renderWith('world', (f) => { f.positions[3 * 5 + 1] = NaN; }, options)).toThrow(
-      'after the world stage: position[16] is NaN (vertex 5, y); every value must be a finite number',
-    );
+    expect(() =>
+      renderWith(
+        'world',
+        (f) => {
+          f.positions[3 * 5 + 1] = NaN;
+        },
+        options,
+      ),
+    ).toThrow('after the world stage: position[16] is NaN (vertex 5, y); every value must be a finite number');
   });
 
   it('names a drawn triangle index past the last vertex', () => {
     setup();
     const screen: Stage = (f) => {
       f.setDrawCount(1);
-      f.drawTris[0] = 0; f.drawTris[1] = 1; f.drawTris[2] = 1_000_000;
+      f.drawTris[0] = 0;
+      f.drawTris[1] = 1;
+      f.drawTris[2] = 1_000_000;
       f.drawIds[0] = 0;
     };
-    expect(() => renderWith('screen', screen, options)).toThrow(/after the screen stage: drawTris\[2\] = 1000000 is past the last vertex \(the frame has \d+ vertexs?\)/);
+    expect(() => renderWith('screen', screen, options)).toThrow(
+      /after the screen stage: drawTris\[2\] = 1000000 is past the last vertex \(the frame has \d+ vertexs?\)/,
+    );
   });
 
   it('names a visible triangle past the end of the list', () => {
     setup();
-    expect(() => renderWith('view', (f) => { f.setVisibleCount(1); f.visible[0] = 12; }, options)).toThrow(
-      /after the view stage: visible\[0\] = 12 is past the last triangle/,
-    );
+    expect(() =>
+      renderWith(
+        'view',
+        (f) => {
+          f.setVisibleCount(1);
+          f.visible[0] = 12;
+        },
+        options,
+      ),
+    ).toThrow(/after the view stage: visible\[0\] = 12 is past the last triangle/);
   });
 
   it('grows the lists a stage asks for, and the frame stays usable', () => {
@@ -149,7 +187,9 @@ describe('the texture on the frame', () => {
       const t = frame.texture!;
       expect([t.width, t.height, t.filter, t.wrap]).toEqual([64, 64, 'nearest', 'clamp']);
       const m = core.module;
-      expect(Array.from(t.texels.slice(0, 64))).toEqual(Array.from(new Uint32Array(m.HEAPU8.buffer, m._easel_texture_texels(), 64)));
+      expect(Array.from(t.texels.slice(0, 64))).toEqual(
+        Array.from(new Uint32Array(m.HEAPU8.buffer, m._easel_texture_texels(), 64)),
+      );
       expect(frame.heightMap.length).toBe(64 * 64);
       expect(frame.heightMap.every((h) => h >= 0 && h <= 1)).toBe(true);
       expect(new Set(frame.heightMap).size).toBeGreaterThan(1); // mortar lower than brick

@@ -20,9 +20,11 @@ const dataLoader: ModuleLoader = {
 
 describe('rewriting the helpers import', () => {
   it('replaces the specifier in either quotes and keeps every line', () => {
-    const source = "import { a } from './helpers.js';\nimport * as h from \"./helpers.js\";\nexport default () => a;\n";
+    const source = 'import { a } from \'./helpers.js\';\nimport * as h from "./helpers.js";\nexport default () => a;\n';
     const { source: out, shifts } = rewriteHelpers(source, 'blob:x/1234');
-    expect(out).toBe("import { a } from 'blob:x/1234';\nimport * as h from \"blob:x/1234\";\nexport default () => a;\n");
+    expect(out).toBe(
+      'import { a } from \'blob:x/1234\';\nimport * as h from "blob:x/1234";\nexport default () => a;\n',
+    );
     expect(out.split('\n').length).toBe(source.split('\n').length);
     expect(shifts).toEqual([
       { line: 1, after: 19 + 13, delta: -1 },
@@ -39,12 +41,18 @@ describe('rewriting the helpers import', () => {
     expect(originalColumn(shifts, 2, wrong)).toBe(wrong); // other lines did not move
     // Two on one line: each shift counts from where it ends.
     const two = rewriteHelpers("import './helpers.js'; import './helpers.js'; x", url);
-    expect(originalColumn(two.shifts, 1, two.source.indexOf('x') + 1)).toBe("import './helpers.js'; import './helpers.js'; x".indexOf('x') + 1);
+    expect(originalColumn(two.shifts, 1, two.source.indexOf('x') + 1)).toBe(
+      "import './helpers.js'; import './helpers.js'; x".indexOf('x') + 1,
+    );
   });
 });
 
 describe('where an error is', () => {
-  const modules = { stageURL: 'blob:http://127.0.0.1:5173/aaaa-1111', helpersURL: 'blob:http://127.0.0.1:5173/bbbb-2222', shifts: [] };
+  const modules = {
+    stageURL: 'blob:http://127.0.0.1:5173/aaaa-1111',
+    helpersURL: 'blob:http://127.0.0.1:5173/bbbb-2222',
+    shifts: [],
+  };
 
   it("takes the innermost frame in the student's code, named or not", () => {
     const error = new TypeError("Cannot read properties of undefined (reading '0')");
@@ -64,7 +72,12 @@ describe('where an error is', () => {
   it('says so when the frame is in the helpers module', () => {
     const error = new RangeError('Invalid array length');
     error.stack = `RangeError: Invalid array length\n    at grow (${modules.helpersURL}:7:3)\n    at raster (${modules.stageURL}:2:3)`;
-    expect(locateError(error, modules)).toEqual({ message: 'RangeError: Invalid array length', line: 7, column: 3, module: 'helpers' });
+    expect(locateError(error, modules)).toEqual({
+      message: 'RangeError: Invalid array length',
+      line: 7,
+      column: 3,
+      module: 'helpers',
+    });
   });
 
   it('has no line for what was thrown without a stack', () => {
@@ -72,7 +85,6 @@ describe('where an error is', () => {
     expect(locateError(42, modules)).toEqual({ message: 'uncaught 42' });
     expect(errorMessage({ message: 'like an error' })).toBe('like an error');
   });
-
 });
 
 describe('loading a stage from text', () => {
@@ -109,13 +121,17 @@ describe('loading a stage from text', () => {
 
   it('locates a syntax error, in the stage or in the helpers', async () => {
     const r = await loadStage('export default function (f) {\n  for (;;\n}\n', '', dataLoader);
-    expect(r).toEqual({ ok: false, error: { message: "Unexpected token", line: 3, column: 1 } });
-    const h = await loadStage("import { a } from './helpers.js';\nexport default () => a;", 'export const a = {;', dataLoader);
-    expect(h).toEqual({ ok: false, error: { message: "Unexpected token", line: 1, column: 19, module: "helpers" } });
+    expect(r).toEqual({ ok: false, error: { message: 'Unexpected token', line: 3, column: 1 } });
+    const h = await loadStage(
+      "import { a } from './helpers.js';\nexport default () => a;",
+      'export const a = {;',
+      dataLoader,
+    );
+    expect(h).toEqual({ ok: false, error: { message: 'Unexpected token', line: 1, column: 19, module: 'helpers' } });
   });
 
   it('finds a syntax error by parsing, before anything runs', async () => {
-    const r = await loadStage("globalThis.ran = true;\nexport default function (f) {\n  let y = ;\n}", '', dataLoader);
+    const r = await loadStage('globalThis.ran = true;\nexport default function (f) {\n  let y = ;\n}', '', dataLoader);
     expect(r).toEqual({ ok: false, error: { message: 'Unexpected token', line: 3, column: 11 } });
     expect((globalThis as { ran?: boolean }).ran).toBeUndefined();
   });
@@ -125,18 +141,23 @@ describe('loading a stage from text', () => {
       const r = await loadStage(stage, helpers, dataLoader);
       return r.ok ? 'loaded' : r.error;
     };
-    const only = "is blocked by the site's policy: a stage may import only from './helpers.js' (the helpers tab), with an import declaration";
+    const only =
+      "is blocked by the site's policy: a stage may import only from './helpers.js' (the helpers tab), with an import declaration";
     expect(await blocked("import x from 'http://127.0.0.1:9/x.js';\nexport default () => x;")).toEqual({
       message: `importing 'http://127.0.0.1:9/x.js' ${only}`,
       line: 1,
       column: 1,
     });
-    expect(await blocked("export default () => 1;\n  export * from 'data:text/javascript,export const a = 1';")).toEqual({
+    expect(
+      await blocked("export default () => 1;\n  export * from 'data:text/javascript,export const a = 1';"),
+    ).toEqual({
       message: `importing 'data:text/javascript,export const a = 1' ${only}`,
       line: 2,
       column: 3,
     });
-    expect(await blocked("export { a } from './other.js';\nexport default () => 1;")).toMatchObject({ message: `importing './other.js' ${only}` });
+    expect(await blocked("export { a } from './other.js';\nexport default () => 1;")).toMatchObject({
+      message: `importing './other.js' ${only}`,
+    });
     // A dynamic import anywhere, whatever its argument, even one that never runs.
     expect(await blocked("export default function (f) {\n  if (false) return import('./helpers.js');\n}")).toEqual({
       message: `import() ${only}`,
@@ -144,8 +165,14 @@ describe('loading a stage from text', () => {
       column: 21,
     });
     // The helpers module imports nothing; the error is located in it.
-    expect(await blocked("import { a } from './helpers.js';\nexport default () => a;", "export const a = 1;\nconst m = import('https://example.org/m.js');")).toEqual({
-      message: "import() is blocked by the site's policy: helpers.js cannot import other modules: keep everything it needs in this file",
+    expect(
+      await blocked(
+        "import { a } from './helpers.js';\nexport default () => a;",
+        "export const a = 1;\nconst m = import('https://example.org/m.js');",
+      ),
+    ).toEqual({
+      message:
+        "import() is blocked by the site's policy: helpers.js cannot import other modules: keep everything it needs in this file",
       line: 2,
       column: 11,
       module: 'helpers',
@@ -158,7 +185,11 @@ describe('loading a stage from text', () => {
   });
 
   it('names a missing helper by the name the student wrote', async () => {
-    const r = await loadStage("import { nothere } from './helpers.js';\nexport default () => nothere;", 'export const a = 1;', dataLoader);
+    const r = await loadStage(
+      "import { nothere } from './helpers.js';\nexport default () => nothere;",
+      'export const a = 1;',
+      dataLoader,
+    );
     expect(r.ok).toBe(false);
     if (!r.ok) {
       expect(r.error.message).toContain('./helpers.js');

@@ -5,7 +5,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import fs from 'node:fs';
 import path from 'node:path';
 import { EaselCore, STAGES } from '../../web/src/engine/core';
-import { StageSlots, type FrameLook, type StageFailure } from '../../web/src/engine/stage-slots';
+import { StageSlots, type FrameLook, type StageFailure } from '../../web/src/engine/worker/stage-slots';
 import type { ModuleLoader } from '../../web/src/engine/student-code';
 import { loadModule, root } from './module';
 
@@ -47,7 +47,17 @@ function scene() {
   const b = core.bounds();
   const r = Math.hypot(b[3] - b[0], b[4] - b[1], b[5] - b[2]) / 2;
   const eye = [0.4, 0.5, 2.6].map((x) => x * r);
-  core.set({ width: 160, height: 120, shading: 'flat', zbuffer: true, cull: true, raster: 'halfspace', debug: 'none', background: [0, 0, 0], camera: { eye, target: [0, 0, 0] } });
+  core.set({
+    width: 160,
+    height: 120,
+    shading: 'flat',
+    zbuffer: true,
+    cull: true,
+    raster: 'halfspace',
+    debug: 'none',
+    background: [0, 0, 0],
+    camera: { eye, target: [0, 0, 0] },
+  });
 }
 
 describe('a student stage in its slot', () => {
@@ -67,7 +77,7 @@ describe('a student stage in its slot', () => {
     expect(core.stats().allocationsLastFrame).toBe(0);
   });
 
-  it('runs the accessor version of the same stage (the paper\'s Figure 6 style) to the same pixels', async () => {
+  it("runs the accessor version of the same stage (the paper's Figure 6 style) to the same pixels", async () => {
     for (const shading of ['flat', 'gouraud'] as const) {
       scene();
       core.set({ shading });
@@ -97,11 +107,18 @@ describe('a student stage in its slot', () => {
   it('fails the contract check on a NaN position, naming stream and element', async () => {
     scene();
     const slots = new StageSlots();
-    await slots.load(STAGES.indexOf('world'), 'export default (f) => { f.positions[3 * 5 + 1] = NaN; };', '', dataLoader);
+    await slots.load(
+      STAGES.indexOf('world'),
+      'export default (f) => { f.positions[3 * 5 + 1] = NaN; };',
+      '',
+      dataLoader,
+    );
     expect(frame(slots)).toEqual({
       stage: 'world',
       kind: 'contract',
-      error: { message: 'after the world stage: position[16] is NaN (vertex 5, y); every value must be a finite number' },
+      error: {
+        message: 'after the world stage: position[16] is NaN (vertex 5, y); every value must be a finite number',
+      },
     });
     expect(slots.mask).toBe(0);
   });
@@ -109,10 +126,17 @@ describe('a student stage in its slot', () => {
   it('names a pixel written outside the framebuffer', async () => {
     scene();
     const slots = new StageSlots();
-    await slots.load(RASTER, 'export default (f) => { f.setPixel(3, f.height, 0xffffffff); f.setPixel(-1, 0, 0); };', '', dataLoader);
+    await slots.load(
+      RASTER,
+      'export default (f) => { f.setPixel(3, f.height, 0xffffffff); f.setPixel(-1, 0, 0); };',
+      '',
+      dataLoader,
+    );
     const failure = frame(slots);
     expect(failure?.kind).toBe('contract');
-    expect(failure?.error.message).toBe('after the raster stage: setPixel(3, 120) is outside the 160x120 framebuffer; x must be a whole number from 0 to 159 and y from 0 to 119');
+    expect(failure?.error.message).toBe(
+      'after the raster stage: setPixel(3, 120) is outside the 160x120 framebuffer; x must be a whole number from 0 to 159 and y from 0 to 119',
+    );
   });
 
   it('skips the check when it is off, and keeps the stage', async () => {
@@ -147,12 +171,12 @@ describe('a student stage in its slot', () => {
 describe("a function the student's stage module exports", () => {
   const SCREEN = STAGES.indexOf('screen');
   const source = [
-    "export default function screen(f) {}",
-    "export function orbit(camera, dx, dy) {",
+    'export default function screen(f) {}',
+    'export function orbit(camera, dx, dy) {',
     "  if (dx < 0) throw new Error('no turning left');",
-    "  return { ...camera, eye: camera.eye.map((e) => e + dx) };",
-    "}",
-    "export const notAFunction = 3;",
+    '  return { ...camera, eye: camera.eye.map((e) => e + dx) };',
+    '}',
+    'export const notAFunction = 3;',
   ].join('\n');
   const camera = { eye: [0, 0, 5], target: [0, 0, 0], up: [0, 1, 0] };
 
@@ -165,7 +189,10 @@ describe("a function the student's stage module exports", () => {
   it('answers where it threw, and the stage stays in its slot', async () => {
     const slots = new StageSlots();
     await slots.load(SCREEN, source, '', dataLoader);
-    expect(slots.call(SCREEN, 'orbit', [camera, -1, 0])).toMatchObject({ ok: false, error: { message: 'no turning left', line: 3 } });
+    expect(slots.call(SCREEN, 'orbit', [camera, -1, 0])).toMatchObject({
+      ok: false,
+      error: { message: 'no turning left', line: 3 },
+    });
     expect(slots.has(SCREEN)).toBe(true);
   });
 

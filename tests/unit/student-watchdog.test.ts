@@ -2,15 +2,32 @@
 // functions of what the main thread can see.
 import { describe, expect, it } from 'vitest';
 import { heatMap } from '../../web/src/engine/picture-diff';
-import { LOAD_GRACE_MS, Watchdog, blame, slowestStudentStage, type WatchInputs } from '../../web/src/engine/watchdog';
+import {
+  LOAD_GRACE_MS,
+  Watchdog,
+  blame,
+  slowestStudentStage,
+  type WatchInputs,
+} from '../../web/src/engine/page/watchdog';
 
 const RASTER = 1 << 4;
 const WORLD = 1 << 1;
 
 function seen(over: Partial<WatchInputs>): WatchInputs {
   return {
-    now: 0, active: RASTER, sharedStage: -1, sharedMs: 0, continuous: true, changePending: false, held: 0,
-    lastFrameAt: 0, lastFrameStudent: RASTER, loadSent: -1, setCodeStage: -1, setCodeSent: 0, ...over,
+    now: 0,
+    active: RASTER,
+    sharedStage: -1,
+    sharedMs: 0,
+    continuous: true,
+    changePending: false,
+    held: 0,
+    lastFrameAt: 0,
+    lastFrameStudent: RASTER,
+    loadSent: -1,
+    setCodeStage: -1,
+    setCodeSent: 0,
+    ...over,
   };
 }
 

@@ -12,7 +12,8 @@ interface TextureView {
 function makeTexture(m: EaselModule, name: string, size: number): TextureView {
   const rc = withString(m, name, (p) => m._easel_make_texture(p, size));
   if (rc !== 0) throw new Error(lastError(m));
-  const width = m._easel_texture_width(), height = m._easel_texture_height();
+  const width = m._easel_texture_width(),
+    height = m._easel_texture_height();
   const texels = new Uint32Array(m.HEAPU32.buffer, m._easel_texture_texels(), width * height).slice();
   return { width, height, texels };
 }
@@ -46,7 +47,8 @@ describe.each(['checker', 'bricks', 'noise'])('%s', (name) => {
   it('tiles: the step across the wrap is no bigger than steps inside', () => {
     const t = makeTexture(m, name, 128);
     const step = (a: number, b: number) => Math.abs(luminance(t.texels[a]) - luminance(t.texels[b]));
-    let inside = 0, across = 0;
+    let inside = 0,
+      across = 0;
     for (let y = 0; y < 128; y++) {
       for (let x = 0; x + 1 < 128; x++) inside = Math.max(inside, step(y * 128 + x, y * 128 + x + 1));
       across = Math.max(across, step(y * 128 + 127, y * 128));
@@ -58,7 +60,8 @@ describe.each(['checker', 'bricks', 'noise'])('%s', (name) => {
 describe('checker', () => {
   it('has 8 x 8 squares of two distinct colours', () => {
     const t = makeTexture(m, 'checker', 64);
-    const a = t.texels[0], b = t.texels[8];
+    const a = t.texels[0],
+      b = t.texels[8];
     expect(a).not.toBe(b);
     for (let y = 0; y < 64; y++)
       for (let x = 0; x < 64; x++) expect(t.texels[y * 64 + x]).toBe(((x >> 3) + (y >> 3)) & 1 ? b : a);
@@ -88,7 +91,8 @@ describe('bricks', () => {
       for (let x = 0; x < size; x++) if (isMortar(x) && !isMortar(x - 1)) xs.push(x);
       return xs;
     };
-    const row0 = joints(16), row1 = joints(48); // the middle of the first two brick rows
+    const row0 = joints(16),
+      row1 = joints(48); // the middle of the first two brick rows
     expect(row0.length).toBe(4);
     expect(row1.length).toBe(4);
     expect(row1).toEqual(row0.map((x) => (x + size / 8) % size).sort((p, q) => p - q));
@@ -114,7 +118,8 @@ describe('noise', () => {
 
   it('is smooth: neighbours differ far less than random texels do', () => {
     const l = Array.from(makeTexture(m, 'noise', size).texels, luminance);
-    let neighbour = 0, far = 0;
+    let neighbour = 0,
+      far = 0;
     for (let y = 0; y < size; y++)
       for (let x = 0; x < size; x++) {
         neighbour += Math.abs(l[y * size + x] - l[y * size + ((x + 1) % size)]);

@@ -1,6 +1,9 @@
-// The exported C API: the one place where input from JavaScript is checked
-// (house rule 4). Every function returns 0 on success or -1 with a message that
-// easel_last_error() returns; code behind it trusts its arguments.
+// The exported C API (declared in api.h): the one place where input from
+// JavaScript is checked (house rule 4). Every function returns 0 on success or -1
+// with a message that easel_last_error() returns; code behind it trusts its
+// arguments.
+#include "api.h"
+
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -20,6 +23,26 @@
 #endif
 
 using namespace easel;
+
+// The header's numbers are the pipeline's own enumerations, value for value.
+static_assert(kStageCount == EASEL_STAGE_COUNT && int(Stage::Object) == EASEL_STAGE_OBJECT &&
+              int(Stage::World) == EASEL_STAGE_WORLD && int(Stage::View) == EASEL_STAGE_VIEW &&
+              int(Stage::Screen) == EASEL_STAGE_SCREEN && int(Stage::Raster) == EASEL_STAGE_RASTER);
+static_assert(int(Shading::Wireframe) == EASEL_SHADING_WIREFRAME && int(Shading::Flat) == EASEL_SHADING_FLAT &&
+              int(Shading::Gouraud) == EASEL_SHADING_GOURAUD && int(Shading::Phong) == EASEL_SHADING_PHONG &&
+              int(Shading::Textured) == EASEL_SHADING_TEXTURED && int(Shading::Bump) == EASEL_SHADING_BUMP &&
+              EASEL_SHADING_COUNT == 6);
+static_assert(int(RasterVariant::DDA) == EASEL_RASTER_DDA && int(RasterVariant::HalfSpace) == EASEL_RASTER_HALFSPACE &&
+              EASEL_RASTER_COUNT == 2);
+static_assert(int(Debug::None) == EASEL_DEBUG_NONE && int(Debug::Overdraw) == EASEL_DEBUG_OVERDRAW &&
+              int(Debug::Depth) == EASEL_DEBUG_DEPTH && int(Debug::Normals) == EASEL_DEBUG_NORMALS &&
+              int(Debug::Triangles) == EASEL_DEBUG_TRIANGLES && EASEL_DEBUG_COUNT == 5);
+static_assert(int(Projection::Perspective) == EASEL_PROJECTION_PERSPECTIVE &&
+              int(Projection::Orthographic) == EASEL_PROJECTION_ORTHOGRAPHIC);
+static_assert(int(Filter::Nearest) == EASEL_FILTER_NEAREST && int(Filter::Bilinear) == EASEL_FILTER_BILINEAR);
+static_assert(int(Wrap::Repeat) == EASEL_WRAP_REPEAT && int(Wrap::Clamp) == EASEL_WRAP_CLAMP);
+static_assert(int(LightKind::Directional) == EASEL_LIGHT_KIND_DIRECTIONAL &&
+              int(LightKind::Point) == EASEL_LIGHT_KIND_POINT);
 
 namespace {
 
@@ -120,8 +143,13 @@ EXPORT int easel_load_mesh(const float* positions, uint32_t vertices, const uint
   if (vertices > kMax || triangles > kMax)
     return fail("loadMesh: " + std::to_string(vertices) + " vertices and " + std::to_string(triangles) +
                 " triangles is more than the limit of " + std::to_string(kMax));
-  struct Named { const char* name; const float* data; int width; };
-  for (Named s : {Named{"positions", positions, 3}, Named{"normals", normals, 3}, Named{"colors", colors, 3}, Named{"uvs", uvs, 2}}) {
+  struct Named {
+    const char* name;
+    const float* data;
+    int width;
+  };
+  for (Named s : {Named{"positions", positions, 3}, Named{"normals", normals, 3}, Named{"colors", colors, 3},
+                  Named{"uvs", uvs, 2}}) {
     if (!s.data) continue;
     std::string bad = first_non_finite(s.name, s.data, vertices, s.width);
     if (!bad.empty()) return fail("loadMesh: " + bad);
@@ -160,7 +188,8 @@ EXPORT int easel_add_object() {
   return int(g_scene.objects.size() - 1);
 }
 
-EXPORT int easel_set_object_transform(uint32_t object, const float* scale, const float* rotate, const float* translate) {
+EXPORT int easel_set_object_transform(uint32_t object, const float* scale, const float* rotate,
+                                      const float* translate) {
   if (!between_frames("set_object_transform")) return -1;
   if (object >= g_scene.objects.size()) return fail("set_object_transform: no object " + std::to_string(object));
   if (!scale || !rotate || !translate || !finite(scale, 3) || !finite(rotate, 3) || !finite(translate, 3))
@@ -214,9 +243,11 @@ int set_enum(const char* what, int value, int count, Enum& field) {
 }
 }  // namespace
 
-EXPORT int easel_set_shading(int s) { return set_enum("set_shading", s, 6, g_pipeline.options.shading); }
-EXPORT int easel_set_raster(int r) { return set_enum("set_raster", r, 2, g_pipeline.options.raster); }
-EXPORT int easel_set_debug(int d) { return set_enum("set_debug", d, 5, g_pipeline.options.debug); }
+EXPORT int easel_set_shading(int s) {
+  return set_enum("set_shading", s, EASEL_SHADING_COUNT, g_pipeline.options.shading);
+}
+EXPORT int easel_set_raster(int r) { return set_enum("set_raster", r, EASEL_RASTER_COUNT, g_pipeline.options.raster); }
+EXPORT int easel_set_debug(int d) { return set_enum("set_debug", d, EASEL_DEBUG_COUNT, g_pipeline.options.debug); }
 EXPORT int easel_set_zbuffer(int on) { return set_enum("set_zbuffer", on, 2, g_pipeline.options.zbuffer); }
 EXPORT int easel_set_cull(int on) { return set_enum("set_cull", on, 2, g_pipeline.options.cull); }
 
@@ -243,7 +274,8 @@ EXPORT int easel_set_camera(const float* eye, const float* target, const float* 
   if (!fit && !(near > 0 && far > near && std::isfinite(far)))
     return fail("camera: near " + std::to_string(near) + " and far " + std::to_string(far) +
                 " must satisfy 0 < near < far (or both be 0 to fit the scene)");
-  if (projection < 0 || projection > 1) return fail("camera: projection must be 0 (perspective) or 1 (orthographic)");
+  if (projection < 0 || projection >= EASEL_PROJECTION_COUNT)
+    return fail("camera: projection must be 0 (perspective) or 1 (orthographic)");
   Camera& c = g_pipeline.options.camera;
   for (int i = 0; i < 3; ++i) {
     c.eye[i] = eye[i];
@@ -283,7 +315,8 @@ EXPORT int easel_set_lights(const float* data, int count) {
     const float* l = data + 7 * i;
     const std::string which = "lights[" + std::to_string(i) + "]";
     if (!finite(l, 7)) return fail(which + ": every value must be a finite number");
-    if (l[0] != 0 && l[0] != 1) return fail(which + ": kind must be directional or point");
+    if (l[0] != EASEL_LIGHT_KIND_DIRECTIONAL && l[0] != EASEL_LIGHT_KIND_POINT)
+      return fail(which + ": kind must be directional or point");
     glm::vec3 v(l[1], l[2], l[3]), color(l[4], l[5], l[6]);
     if (l[0] == 0 && !(glm::length(v) > 0)) return fail(which + ": a directional light needs a nonzero direction");
     if (color.x < 0 || color.y < 0 || color.z < 0) return fail(which + ": colour must not be negative");
@@ -299,7 +332,8 @@ EXPORT int easel_set_lights(const float* data, int count) {
 EXPORT int easel_set_texture_rgba(const uint8_t* rgba, int width, int height) {
   if (!between_frames("set_texture")) return -1;
   if (!rgba || width < 1 || height < 1 || width > 8192 || height > 8192)
-    return fail("set_texture: " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1..8192 on a side");
+    return fail("set_texture: " + std::to_string(width) + "x" + std::to_string(height) +
+                " is outside 1..8192 on a side");
   Texture& t = g_scene.texture;
   t.width = width;
   t.height = height;
@@ -312,7 +346,7 @@ EXPORT int easel_set_texture_rgba(const uint8_t* rgba, int width, int height) {
 
 EXPORT int easel_set_sampler(int filter, int wrap) {
   if (!between_frames("set_sampler")) return -1;
-  if (filter < 0 || filter > 1 || wrap < 0 || wrap > 1)
+  if (filter < 0 || filter >= EASEL_FILTER_COUNT || wrap < 0 || wrap >= EASEL_WRAP_COUNT)
     return fail("set_sampler: filter must be 0 (nearest) or 1 (bilinear), wrap 0 (repeat) or 1 (clamp)");
   g_scene.texture.filter = Filter(filter);
   g_scene.texture.wrap = Wrap(wrap);
@@ -365,7 +399,9 @@ EXPORT int easel_render(int target) {
   return easel_frame_end();
 }
 
-EXPORT uint32_t* easel_color_buffer(int target) { return target == 1 ? g_pipeline.colorBuffer(1) : g_pipeline.colorBuffer(0); }
+EXPORT uint32_t* easel_color_buffer(int target) {
+  return target == 1 ? g_pipeline.colorBuffer(1) : g_pipeline.colorBuffer(0);
+}
 EXPORT uint32_t* easel_frame_color() { return g_pipeline.frame().target.color; }
 EXPORT const float* easel_depth_buffer() { return g_pipeline.frame().target.depth; }
 EXPORT const uint16_t* easel_overdraw_buffer() { return g_pipeline.frame().target.overdraw; }
@@ -378,6 +414,7 @@ EXPORT double easel_stat_pixels_written() { return g_pipeline.stats().pixelsWrit
 EXPORT uint32_t easel_stat_allocations() { return g_pipeline.stats().allocations; }
 EXPORT uint32_t easel_stat_streams() { return g_pipeline.stats().streams; }
 EXPORT double easel_stat_stream_bytes() { return g_pipeline.stats().streamBytes; }
+EXPORT double easel_frame_clear_ms() { return g_pipeline.clearMs(); }
 EXPORT double easel_heap_bytes() {
 #ifdef __EMSCRIPTEN__
   return double(__builtin_wasm_memory_size(0)) * 65536.0;
@@ -389,20 +426,9 @@ EXPORT double easel_heap_bytes() {
 // ---- The frame's streams, for stages written in JavaScript ---------------
 // Each stream by number: its first element, its length in elements, and (for
 // those a stage writes) a resize that keeps the capacity from frame to frame.
-// The numbers are FrameStream's below; web/src/engine/stage-frame.ts names them.
+// The numbers are api.h's easel_stream.
 
 namespace {
-
-enum FrameStream : int {
-  kPositionS, kNormalS, kColorS, kUVS, kTangentS,  // vertex streams, float
-  kFaceColorS,                                     // 3 floats per list triangle
-  kVisibleS,                                       // uint32 triangle numbers
-  kScreenXYS, kScreenZS, kScreenInvWS,             // per screen vertex
-  kDrawTrisS, kDrawIdsS,                           // uint32
-  kListPositionS, kListNormalS, kListIndexS,       // the assembled list: read only
-  kListColorS, kListUVS,
-  kFrameStreamCount
-};
 
 struct StreamRef {
   void* data;
@@ -411,27 +437,29 @@ struct StreamRef {
 };
 
 template <class T>
-StreamRef ref(const Stream<T>& s, bool writable) { return {s.empty() ? nullptr : (void*)s.data(), s.size(), writable}; }
+StreamRef ref(const Stream<T>& s, bool writable) {
+  return {s.empty() ? nullptr : (void*)s.data(), s.size(), writable};
+}
 
 StreamRef frame_stream(int id) {
   Frame& f = g_pipeline.frame();
   switch (id) {
-    case kPositionS: return ref(f.position, true);
-    case kNormalS: return ref(f.normal, true);
-    case kColorS: return ref(f.color, true);
-    case kUVS: return ref(f.uv, true);
-    case kTangentS: return ref(f.tangent, true);
-    case kFaceColorS: return ref(f.faceColor, true);
-    case kVisibleS: return ref(f.visible, true);
-    case kScreenXYS: return ref(f.screenXY, true);
-    case kScreenZS: return ref(f.screenZ, true);
-    case kScreenInvWS: return ref(f.screenInvW, true);
-    case kDrawTrisS: return ref(f.drawTris, true);
-    case kDrawIdsS: return ref(f.drawIds, true);
-    case kListPositionS: return ref(f.list->positions, false);
-    case kListNormalS: return ref(f.list->normals, false);
-    case kListColorS: return ref(f.list->colors, false);
-    case kListUVS: return ref(f.list->uvs, false);
+    case EASEL_STREAM_POSITION: return ref(f.position, true);
+    case EASEL_STREAM_NORMAL: return ref(f.normal, true);
+    case EASEL_STREAM_COLOR: return ref(f.color, true);
+    case EASEL_STREAM_UV: return ref(f.uv, true);
+    case EASEL_STREAM_TANGENT: return ref(f.tangent, true);
+    case EASEL_STREAM_FACE_COLOR: return ref(f.faceColor, true);
+    case EASEL_STREAM_VISIBLE: return ref(f.visible, true);
+    case EASEL_STREAM_SCREEN_XY: return ref(f.screenXY, true);
+    case EASEL_STREAM_SCREEN_Z: return ref(f.screenZ, true);
+    case EASEL_STREAM_SCREEN_INV_W: return ref(f.screenInvW, true);
+    case EASEL_STREAM_DRAW_TRIS: return ref(f.drawTris, true);
+    case EASEL_STREAM_DRAW_IDS: return ref(f.drawIds, true);
+    case EASEL_STREAM_LIST_POSITION: return ref(f.list->positions, false);
+    case EASEL_STREAM_LIST_NORMAL: return ref(f.list->normals, false);
+    case EASEL_STREAM_LIST_COLOR: return ref(f.list->colors, false);
+    case EASEL_STREAM_LIST_UV: return ref(f.list->uvs, false);
     default: return ref(f.list->indices, false);
   }
 }
@@ -444,31 +472,33 @@ void* resize(Stream<T>& s, uint32_t n) {
 
 }  // namespace
 
-EXPORT void* easel_frame_stream(int id) { return id >= 0 && id < kFrameStreamCount && in_frame() ? frame_stream(id).data : nullptr; }
+EXPORT void* easel_frame_stream(int id) {
+  return id >= 0 && id < EASEL_STREAM_COUNT && in_frame() ? frame_stream(id).data : nullptr;
+}
 EXPORT uint32_t easel_frame_stream_length(int id) {
-  return id >= 0 && id < kFrameStreamCount && in_frame() ? uint32_t(frame_stream(id).size) : 0;
+  return id >= 0 && id < EASEL_STREAM_COUNT && in_frame() ? uint32_t(frame_stream(id).size) : 0;
 }
 
 // Resizes a stream the stages write to n elements; returns its first element, or
 // null with a message. Growing keeps what was there.
 EXPORT void* easel_frame_stream_resize(int id, uint32_t n) {
   if (!in_frame()) return fail("resize: streams can be resized only during a frame"), nullptr;
-  if (id < 0 || id >= kFrameStreamCount) return fail("resize: no stream " + std::to_string(id)), nullptr;
+  if (id < 0 || id >= EASEL_STREAM_COUNT) return fail("resize: no stream " + std::to_string(id)), nullptr;
   if (!frame_stream(id).writable) return fail("resize: the triangle list is read only"), nullptr;
   if (n > (1u << 27)) return fail("resize: " + std::to_string(n) + " elements is more than the limit of 2^27"), nullptr;
   Frame& f = g_pipeline.frame();
   switch (id) {
-    case kPositionS: return resize(f.position, n);
-    case kNormalS: return resize(f.normal, n);
-    case kColorS: return resize(f.color, n);
-    case kUVS: return resize(f.uv, n);
-    case kTangentS: return resize(f.tangent, n);
-    case kFaceColorS: return resize(f.faceColor, n);
-    case kVisibleS: return resize(f.visible, n);
-    case kScreenXYS: return resize(f.screenXY, n);
-    case kScreenZS: return resize(f.screenZ, n);
-    case kScreenInvWS: return resize(f.screenInvW, n);
-    case kDrawTrisS: return resize(f.drawTris, n);
+    case EASEL_STREAM_POSITION: return resize(f.position, n);
+    case EASEL_STREAM_NORMAL: return resize(f.normal, n);
+    case EASEL_STREAM_COLOR: return resize(f.color, n);
+    case EASEL_STREAM_UV: return resize(f.uv, n);
+    case EASEL_STREAM_TANGENT: return resize(f.tangent, n);
+    case EASEL_STREAM_FACE_COLOR: return resize(f.faceColor, n);
+    case EASEL_STREAM_VISIBLE: return resize(f.visible, n);
+    case EASEL_STREAM_SCREEN_XY: return resize(f.screenXY, n);
+    case EASEL_STREAM_SCREEN_Z: return resize(f.screenZ, n);
+    case EASEL_STREAM_SCREEN_INV_W: return resize(f.screenInvW, n);
+    case EASEL_STREAM_DRAW_TRIS: return resize(f.drawTris, n);
     default: return resize(f.drawIds, n);
   }
 }
@@ -485,7 +515,9 @@ EXPORT const float* easel_frame_matrix(uint32_t which) {
   return which % 2 == 0 ? &o.object[0][0] : &o.world[0][0];
 }
 
-EXPORT uint32_t easel_frame_object_count() { return in_frame() ? uint32_t(g_pipeline.frame().list->objects.size()) : 0; }
+EXPORT uint32_t easel_frame_object_count() {
+  return in_frame() ? uint32_t(g_pipeline.frame().list->objects.size()) : 0;
+}
 EXPORT uint32_t easel_frame_object_first_vertex(uint32_t i) {
   return i < easel_frame_object_count() ? g_pipeline.frame().list->objects[i].firstVertex : 0;
 }
@@ -524,7 +556,9 @@ EXPORT const uint32_t* easel_frame_texels() {
   const Texture* t = g_pipeline.frame().texture;
   return t ? t->texels.data() : nullptr;
 }
-EXPORT const float* easel_frame_height_map() { return g_pipeline.frame().texture ? g_pipeline.frame().heightMap : nullptr; }
+EXPORT const float* easel_frame_height_map() {
+  return g_pipeline.frame().texture ? g_pipeline.frame().heightMap : nullptr;
+}
 
 // The material: albedo r g b, ambient, diffuse, specular, shininess.
 EXPORT void easel_frame_material(float* out) {
@@ -587,7 +621,9 @@ EXPORT int easel_texture_height() { return g_scene.texture.height; }
 EXPORT int easel_texture_sampler() { return int(g_scene.texture.filter) + 2 * int(g_scene.texture.wrap); }
 // What a renderer that keeps its own copy of the scene watches: 0 the triangle
 // list's version, 1 the texture's.
-EXPORT uint32_t easel_scene_version(int which) { return which == 0 ? g_scene.version : g_scene.textureVersion; }
+EXPORT uint32_t easel_scene_version(int which) {
+  return which == EASEL_SCENE_PART_GEOMETRY ? g_scene.version : g_scene.textureVersion;
+}
 
 // ---- Loaders --------------------------------------------------------------
 // gzip on its own, for tools and tests of the decoder that load_model uses.
@@ -627,7 +663,7 @@ EXPORT const uint8_t* easel_gunzip_result() { return data_or_null(g_gunzipped); 
 namespace {
 reference::Picture g_reference;
 std::vector<double> g_referenceXY;
-}
+}  // namespace
 
 EXPORT int easel_reference_render() {
   if (!between_frames("reference_render")) return -1;
@@ -649,7 +685,8 @@ EXPORT const double* easel_reference_screen_xy() {
   const reference::Frame& f = g_reference.frame;
   g_referenceXY.assign(2 * size_t(f.listVertices), NAN);
   for (uint32_t v : f.drawTris)
-    if (v < f.listVertices) g_referenceXY[2 * v] = double(f.vertices[v].x) / 256, g_referenceXY[2 * v + 1] = double(f.vertices[v].y) / 256;
+    if (v < f.listVertices)
+      g_referenceXY[2 * v] = double(f.vertices[v].x) / 256, g_referenceXY[2 * v + 1] = double(f.vertices[v].y) / 256;
   return data_or_null(g_referenceXY);
 }
 
@@ -671,17 +708,20 @@ namespace {
 int error_out(const uint32_t* picture, const uint32_t* ids, double* out) {
   reference::ErrorFigures e;
   reference::picture_error(g_reference, picture, ids, g_pipeline.options.background, e);
-  const double v[8] = {e.coverage, e.maxDiff, e.meanDiff, e.psnr, e.depthOrder, e.winnerDiffers, e.coverageDiffers, e.pixels};
+  const double v[8] = {e.coverage,   e.maxDiff,       e.meanDiff,        e.psnr,
+                       e.depthOrder, e.winnerDiffers, e.coverageDiffers, e.pixels};
   std::memcpy(out, v, sizeof v);
   return 0;
 }
 
 bool reference_fits(const char* what) {
-  if (g_reference.color.empty()) return fail(std::string(what) + ": no reference picture yet (easel_reference_render)"), false;
+  if (g_reference.color.empty())
+    return fail(std::string(what) + ": no reference picture yet (easel_reference_render)"), false;
   if (g_reference.width != g_pipeline.options.width || g_reference.height != g_pipeline.options.height)
     return fail(std::string(what) + ": the reference is " + std::to_string(g_reference.width) + "x" +
                 std::to_string(g_reference.height) + ", the frame " + std::to_string(g_pipeline.options.width) + "x" +
-                std::to_string(g_pipeline.options.height) + ": render the reference again"), false;
+                std::to_string(g_pipeline.options.height) + ": render the reference again"),
+           false;
   return true;
 }
 }  // namespace

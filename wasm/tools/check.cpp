@@ -22,72 +22,33 @@
 // failed. A sanitizer report is a failed check too, printed after the report with
 // what was being drawn.
 #include <algorithm>
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
-#include <set>
 #include <random>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <sanitizer/common_interface_defs.h>
 
-extern "C" {
-const char* easel_last_error();
-int easel_load_shape(const char* name, int tessellation);
-int easel_load_model(const uint8_t* bytes, uint32_t size);
-uint32_t easel_mesh_vertex_count();
-uint32_t easel_mesh_triangle_count();
-int easel_load_mesh(const float* positions, uint32_t vertices, const uint32_t* indices, uint32_t triangles,
-                    const float* normals, const float* colors, const float* uvs);
-uint32_t easel_object_count();
-int easel_add_object();
-int easel_set_object_transform(uint32_t object, const float* scale, const float* rotate, const float* translate);
-int easel_set_world_transform(uint32_t object, const float* rotate, const float* translate);
-int easel_set_size(int width, int height);
-int easel_set_shading(int s);
-int easel_set_raster(int r);
-int easel_set_debug(int d);
-int easel_set_zbuffer(int on);
-int easel_set_cull(int on);
-int easel_set_camera(const float* eye, const float* target, const float* up, float fovY, float orthoHeight,
-                     float near, float far, int projection);
-int easel_set_texture_rgba(const uint8_t* rgba, int width, int height);
-int easel_set_sampler(int filter, int wrap);
-int easel_make_texture(const char* name, int size);
-int easel_frame_begin(int target);
-int easel_run_stage(int stage);
-int easel_frame_end();
-int easel_render(int target);
-uint32_t* easel_color_buffer(int target);
-const float* easel_depth_buffer();
-int easel_width();
-int easel_height();
-uint32_t easel_stat_allocations();
-void* easel_frame_stream(int id);
-uint32_t easel_frame_stream_length(int id);
-int easel_check_stage(int stage);
-int easel_set_material(const float* albedo, float ambient, float diffuse, float specular, float shininess);
-int easel_set_lights(const float* data, int count);
-void* easel_frame_stream_resize(int id, uint32_t n);
-uint32_t easel_screen_vertex_count();
-uint32_t easel_draw_count();
-const uint32_t* easel_draw_tris();
-const int32_t* easel_screen_xy();
-int32_t easel_gunzip(const uint8_t* bytes, uint32_t size, uint32_t max_bytes);
+#include "api.h"
 
+extern "C" {
 // Sanitizer settings when none are given. AddressSanitizer stops at its first
 // report. UndefinedBehaviorSanitizer reports every kind of UB once, with a stack,
 // and carries on, so that one run lists them all; each report is a failed check
 // (see __sanitizer_report_error_summary below), so the run still fails.
 __attribute__((used)) const char* __asan_default_options() { return "halt_on_error=1:abort_on_error=0"; }
-__attribute__((used)) const char* __ubsan_default_options() { return "halt_on_error=0:print_stacktrace=1:print_summary=1"; }
+__attribute__((used)) const char* __ubsan_default_options() {
+  return "halt_on_error=0:print_stacktrace=1:print_summary=1";
+}
 void __sanitizer_report_error_summary(const char* summary);
 }
 
@@ -295,8 +256,11 @@ void check_frame(const std::string& what, int target) {
 
 // What the stage-by-stage frame's streams held, gathered while the frame is open
 // (without allocating: that frame's allocations are counted) and reported after.
+// The vertex streams are frame streams EASEL_STREAM_POSITION..EASEL_STREAM_TANGENT, floats.
+constexpr int kVertexStreams = EASEL_STREAM_TANGENT + 1;
+
 struct StreamFindings {
-  uint32_t nan[5] = {}, firstNan[5] = {}, length[5] = {};
+  uint32_t nan[kVertexStreams] = {}, firstNan[kVertexStreams] = {}, length[kVertexStreams] = {};
   uint32_t draws = 0, screenVertices = 0, badIndex = 0, outside = 0;
   int32_t outsideXY[2] = {};
   bool missing = false;
@@ -306,7 +270,7 @@ const char* kStream[] = {"position", "normal", "color", "uv", "tangent"};
 
 StreamFindings scan_streams() {
   StreamFindings r;
-  for (int bit = 0; bit < 5; ++bit) {  // the vertex streams are frame streams 0..4, floats
+  for (int bit = 0; bit < kVertexStreams; ++bit) {
     const float* s = static_cast<const float*>(easel_frame_stream(bit));
     r.length[bit] = easel_frame_stream_length(bit);
     if (!s) continue;
@@ -337,7 +301,7 @@ StreamFindings scan_streams() {
 }
 
 void report_streams(const std::string& what, const StreamFindings& r) {
-  for (int bit = 0; bit < 5; ++bit)
+  for (int bit = 0; bit < kVertexStreams; ++bit)
     CHECK(r.nan[bit] == 0, what,
           std::to_string(r.nan[bit]) + " NaN in stream " + kStream[bit] + ", the first at [" +
               std::to_string(r.firstNan[bit]) + "] of " + std::to_string(r.length[bit]));
@@ -370,7 +334,7 @@ void draw(const std::string& what) {
       // runs after a stage of its own: the next stage may be the page's.
       int failedStage = -1, refusedStage = -1;
       std::string contract;
-      for (int stage = 0; stage < 5; ++stage) {
+      for (int stage = 0; stage < EASEL_STAGE_COUNT; ++stage) {
         if (easel_run_stage(stage) != 0 && failedStage < 0) failedStage = stage;
         if (easel_check_stage(stage) != 0 && refusedStage < 0) {
           refusedStage = stage;
@@ -401,7 +365,8 @@ bool apply(const Switches& s) {
 // Draws the current scene with each of `combos` switch settings at this size and camera.
 void draw_all(const std::string& scene, const Place& where, int width, int height, const CameraCase& camera,
               const std::vector<int>& combos) {
-  const std::string base = scene + " " + std::to_string(width) + "x" + std::to_string(height) + " camera=" + camera.name;
+  const std::string base =
+      scene + " " + std::to_string(width) + "x" + std::to_string(height) + " camera=" + camera.name;
   if (easel_set_size(width, height) != 0) {
     CHECK(false, base, "set_size failed: " + error_text());
     return;
@@ -500,8 +465,10 @@ void shapes(std::mt19937& rng) {
       for (int size = 0; size < 2; ++size) {
         const int W = size ? 7 : 1, H = size ? 3 : 1;
         const std::string tex = use_texture(textures++);
-        draw_all(scene + " " + tex, where, W, H, kCameras[0], size || n == 24 ? all_switches() : some_switches(rng, 10 * n));
-        for (int c = 1; c < kCameraCount; ++c) draw_all(scene + " " + tex, where, W, H, kCameras[c], some_switches(rng, n));
+        draw_all(scene + " " + tex, where, W, H, kCameras[0],
+                 size || n == 24 ? all_switches() : some_switches(rng, 10 * n));
+        for (int c = 1; c < kCameraCount; ++c)
+          draw_all(scene + " " + tex, where, W, H, kCameras[c], some_switches(rng, n));
       }
       const std::string textured = scene + " " + use_texture(textures++);
       draw_big(textured, where, tess == 6 ? 4 : 1, rng);
@@ -523,12 +490,18 @@ void scaled_shapes(std::mt19937& rng) {
     float scale[3];
     float offset, R;  // where the cameras look: offset * (1, -0.5, 0.25), R as in Place
   } cases[] = {
-      {"cube", {1e-6f, 1e-6f, 1e-6f}, 0, 1e-6f},   {"sphere", {1e-6f, 1e-6f, 1e-6f}, 0, 1},
-      {"torus", {1e6f, 1e6f, 1e6f}, 0, 1e6f},      {"teapot", {1e6f, 1e6f, 1e6f}, 0, 1},
-      {"cone", {1, 1, 1}, 1e6f, 1},                {"teapot", {1e-3f, 1e-3f, 1e-3f}, 1e6f, 1e-3f},
-      {"cylinder", {1e6f, 1e6f, 1e6f}, 1e6f, 1e6f}, {"sphere", {1, 0, 1}, 0, 1},
-      {"torus", {0, 1, 1}, 0, 1},                  {"cube", {0, 0, 0}, 0, 1},
-      {"teapot", {-1, 1, 1}, 0, 1},                {"cylinder", {1e-6f, 1, 1e6f}, 0, 1},
+      {"cube", {1e-6f, 1e-6f, 1e-6f}, 0, 1e-6f},
+      {"sphere", {1e-6f, 1e-6f, 1e-6f}, 0, 1},
+      {"torus", {1e6f, 1e6f, 1e6f}, 0, 1e6f},
+      {"teapot", {1e6f, 1e6f, 1e6f}, 0, 1},
+      {"cone", {1, 1, 1}, 1e6f, 1},
+      {"teapot", {1e-3f, 1e-3f, 1e-3f}, 1e6f, 1e-3f},
+      {"cylinder", {1e6f, 1e6f, 1e6f}, 1e6f, 1e6f},
+      {"sphere", {1, 0, 1}, 0, 1},
+      {"torus", {0, 1, 1}, 0, 1},
+      {"cube", {0, 0, 0}, 0, 1},
+      {"teapot", {-1, 1, 1}, 0, 1},
+      {"cylinder", {1e-6f, 1, 1e6f}, 0, 1},
   };
   int textures = 5;
   for (const Case& c : cases) {
@@ -547,7 +520,8 @@ void scaled_shapes(std::mt19937& rng) {
     std::snprintf(name, sizeof name, "%s/3 scale=(%g,%g,%g) rotate=(20,30,40) at=(%g,%g,%g) camera R=%g", c.shape,
                   c.scale[0], c.scale[1], c.scale[2], offset[0], offset[1], offset[2], c.R);
     const std::string scene = std::string(name) + " " + use_texture(textures++);
-    for (int cam = 0; cam < kCameraCount; ++cam) draw_all(scene, where, 7, 3, kCameras[cam], some_switches(rng, density(c.shape, 3)));
+    for (int cam = 0; cam < kCameraCount; ++cam)
+      draw_all(scene, where, 7, 3, kCameras[cam], some_switches(rng, density(c.shape, 3)));
     draw_big(scene, where, 2, rng);
   }
 }
@@ -571,9 +545,8 @@ std::vector<MeshCase> mesh_cases() {
   };
   add("one-triangle", {-1, -1, 0, 1, -1, 0, 0, 1, 0}, {0, 1, 2});
   add("zero-area-only", {0.3f, 0.3f, 0.3f, 0.3f, 0.3f, 0.3f, 0.3f, 0.3f, 0.3f}, {0, 1, 2, 2, 1, 0});
-  add("degenerate-mixed",
-      {0, 0, 0, 1, 1, 1, 2, 2, 2, -1, 1, 0, 0.5f, 0.5f, 0.5f},
-      {0, 0, 0,  0, 0, 1,  0, 1, 2,  1, 1, 2,  2, 1, 0,  0, 1, 3,  3, 3, 3,  4, 4, 0,  0, 4, 1});
+  add("degenerate-mixed", {0, 0, 0, 1, 1, 1, 2, 2, 2, -1, 1, 0, 0.5f, 0.5f, 0.5f},
+      {0, 0, 0, 0, 0, 1, 0, 1, 2, 1, 1, 2, 2, 1, 0, 0, 1, 3, 3, 3, 3, 4, 4, 0, 0, 4, 1});
   add("collinear", {0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3}, {0, 1, 2, 1, 2, 3, 0, 3, 1});
   add("repeated-vertices", {0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 1, 0, 0, 2, 2, 2, 2, 0, 1, 2});
   add("sliver", {0, 0, 0, 1, 0, 0, 0.5f, 1e-7f, 0, 0, 0, 0, 0, 1, 0, 1e-7f, 0.5f, 0}, {0, 1, 2, 3, 4, 5});
@@ -594,12 +567,14 @@ std::vector<MeshCase> mesh_cases() {
                       {0, 1, 2, 3, 4, 5});
     c.raw = true;  // the camera beside the first, the second 1e7 off to the side
   }
-  add("far-off-1e7-centred", {-1, -1, 0, 1, -1, 0, 0, 1, 0, 1e7f, -1, 0, 1e7f + 2, -1, 0, 1e7f, 1, 0}, {0, 1, 2, 3, 4, 5});
+  add("far-off-1e7-centred", {-1, -1, 0, 1, -1, 0, 0, 1, 0, 1e7f, -1, 0, 1e7f + 2, -1, 0, 1e7f, 1, 0},
+      {0, 1, 2, 3, 4, 5});
   {
     // A small box's faces at coordinates near 1e6, the camera beside them.
     std::vector<float> p;
     const float o[3] = {1e6f, -1e6f, 1e6f};
-    for (int k = 0; k < 8; ++k) p.insert(p.end(), {o[0] + (k & 1 ? 1 : -1), o[1] + (k & 2 ? 1 : -1), o[2] + (k & 4 ? 1 : -1)});
+    for (int k = 0; k < 8; ++k)
+      p.insert(p.end(), {o[0] + (k & 1 ? 1 : -1), o[1] + (k & 2 ? 1 : -1), o[2] + (k & 4 ? 1 : -1)});
     MeshCase& c = add("box-at-1e6", p, {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                                         2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5});
     c.raw = true;
@@ -618,13 +593,15 @@ std::vector<MeshCase> mesh_cases() {
   }
   {
     // A ground plane two million units wide under the eye, and a triangle through the eye.
-    MeshCase& c = add("ground-and-eye", {-1e6f, -1, 1e6f, 1e6f, -1, 1e6f, 0, -1, -1e6f, 0, 0, 3, 1, 0, -1, -1, 0.5f, -1},
-                      {0, 1, 2, 3, 4, 5});
+    MeshCase& c =
+        add("ground-and-eye", {-1e6f, -1, 1e6f, 1e6f, -1, 1e6f, 0, -1, -1e6f, 0, 0, 3, 1, 0, -1, -1, 0.5f, -1},
+            {0, 1, 2, 3, 4, 5});
     c.raw = true;
   }
   {
     // Every attribute given, at its edges: zero normals, colours 0 and 1, uvs far from 0.
-    MeshCase& c = add("attributes", {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0, 0, 0, 0.5f}, {0, 1, 2, 0, 2, 3, 0, 1, 4, 2, 3, 4});
+    MeshCase& c =
+        add("attributes", {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0, 0, 0, 0.5f}, {0, 1, 2, 0, 2, 3, 0, 1, 4, 2, 3, 4});
     c.normals = {0, 0, 1, 0, 0, -1, 0, 0, 0, 1e-20f, 0, 0, 0.6f, 0.8f, 0};
     c.colors = {0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 1, 0, 0.5f, 0.5f, 1};
     c.uvs = {-1e4f, 3e4f, 1e4f + 0.5f, -7, 1e-30f, 0, 0.999999f, 1, -0.5f, 2};
@@ -641,7 +618,8 @@ std::vector<MeshCase> mesh_cases() {
   }
   {
     // A vertex exactly where the point light is (world (3, 1, 4)).
-    MeshCase& c = add("vertex-at-light", {3, 1, 4, 2, 0, 3, 2, 1.5f, 3, -1, -1, 0, 1, -1, 0, 0, 1, 0}, {0, 1, 2, 3, 4, 5, 0, 2, 1});
+    MeshCase& c = add("vertex-at-light", {3, 1, 4, 2, 0, 3, 2, 1.5f, 3, -1, -1, 0, 1, -1, 0, 0, 1, 0},
+                      {0, 1, 2, 3, 4, 5, 0, 2, 1});
     c.raw = true;
   }
   {
@@ -713,11 +691,23 @@ void lights(std::mt19937& rng) {
     float lights[4 * 7];
     float albedo[3], ambient, diffuse, specular, shininess;
   } cases[] = {
-      {"four: point at the eye, point inside, point at a vertex, directional", 4,
-       {1, 0, 0, 3, 1, 1, 1,  1, 0, 0.5f, 0.2f, 0.5f, 0.2f, 0.1f,  1, 1, 1, 1, 1, 1, 1,  0, -1, -1, -1, 0, 0, 0},
-       {1, 1, 1}, 1, 1, 1, 4096},
+      {"four: point at the eye, point inside, point at a vertex, directional",
+       4,
+       {1, 0, 0, 3, 1, 1, 1, 1, 0, 0.5f, 0.2f, 0.5f, 0.2f, 0.1f, 1, 1, 1, 1, 1, 1, 1, 0, -1, -1, -1, 0, 0, 0},
+       {1, 1, 1},
+       1,
+       1,
+       1,
+       4096},
       {"none", 0, {}, {0, 0, 0}, 0, 0, 0, 1},
-      {"one directional, tiny direction, bright, shininess 1", 1, {0, 0, 1e-18f, 0, 10, 10, 10}, {0.5f, 0.5f, 0.5f}, 0, 1, 1, 1},
+      {"one directional, tiny direction, bright, shininess 1",
+       1,
+       {0, 0, 1e-18f, 0, 10, 10, 10},
+       {0.5f, 0.5f, 0.5f},
+       0,
+       1,
+       1,
+       1},
   };
   int textures = 11;
   for (const Case& c : cases) {
@@ -755,10 +745,10 @@ void refused_null(const std::string& what, const void* p) {
         "easel_last_error() is " + (e.empty() ? std::string("empty") : "still the previous message '" + e + "'"));
 }
 
-#define REFUSED(call)      \
-  do {                     \
-    sentinel();            \
-    refused(#call, call);  \
+#define REFUSED(call)     \
+  do {                    \
+    sentinel();           \
+    refused(#call, call); \
   } while (0)
 
 void bad_input() {
@@ -806,7 +796,8 @@ void bad_input() {
   for (int v : {-1, 2}) REFUSED(easel_set_sampler(v, 0));
   for (int v : {-1, 2}) REFUSED(easel_set_sampler(0, v));
 
-  for (auto wh : {std::pair<int, int>{0, 0}, {0, 10}, {10, 0}, {5000, 5000}, {5000, 10}, {10, 5000}, {-1, 5}, {4097, 1}})
+  for (auto wh :
+       {std::pair<int, int>{0, 0}, {0, 10}, {10, 0}, {5000, 5000}, {5000, 10}, {10, 5000}, {-1, 5}, {4097, 1}})
     REFUSED(easel_set_size(wh.first, wh.second));
 
   const float eye[3] = {0, 0, 3}, target[3] = {0, 0, 0}, up[3] = {0, 1, 0};
@@ -931,9 +922,9 @@ void bad_input() {
   REFUSED(easel_frame_begin(-1));
   CHECK(easel_frame_begin(0) == 0, "bad input: frame_begin", error_text());
   REFUSED(easel_frame_begin(0));
-  REFUSED(easel_run_stage(5));
+  REFUSED(easel_run_stage(EASEL_STAGE_COUNT));
   REFUSED(easel_run_stage(-1));
-  REFUSED(easel_check_stage(5));
+  REFUSED(easel_check_stage(EASEL_STAGE_COUNT));
   REFUSED(easel_check_stage(-1));
   for (auto r : {std::pair<int, uint32_t>{99, 3}, {-1, 3}, {12, 3}, {14, 0}, {0, 0xffffffffu}}) {
     sentinel();
@@ -956,7 +947,8 @@ void bad_input() {
   CHECK(easel_run_stage(4) == 0 && easel_frame_end() == 0, "bad input: finishing the frame", error_text());
 
   // After all that, a frame is still drawn as usual.
-  CHECK(easel_set_size(31, 17) == 0 && easel_set_shading(3) == 0 && easel_set_camera(eye, target, up, 45, 0, 0, 0, 0) == 0,
+  CHECK(easel_set_size(31, 17) == 0 && easel_set_shading(3) == 0 &&
+            easel_set_camera(eye, target, up, 45, 0, 0, 0, 0) == 0,
         "bad input: recovery", error_text());
   draw("bad input: recovery frame");
 

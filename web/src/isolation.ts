@@ -58,7 +58,10 @@ function activated(registration: ServiceWorkerRegistration): Promise<void> {
   const worker = registration.installing ?? registration.waiting;
   if (!worker) return Promise.reject(new Error('it has no worker'));
   return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`not active after ${ACTIVATION_WAIT_MS / 1000} s`)), ACTIVATION_WAIT_MS);
+    const timer = setTimeout(
+      () => reject(new Error(`not active after ${ACTIVATION_WAIT_MS / 1000} s`)),
+      ACTIVATION_WAIT_MS,
+    );
     worker.addEventListener('statechange', () => {
       if (worker.state === 'activated') resolve();
       else if (worker.state === 'redundant') reject(new Error('it failed to install'));

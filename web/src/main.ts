@@ -1,11 +1,12 @@
 // The demo page: start the render thread, then build the page around it.
 import './ui/style.css';
-import { installAutomation, registerPanel } from './engine/automation';
-import { Presenter } from './engine/present';
-import { Renderer } from './engine/renderer';
-import { studentHost } from './engine/student-host';
+import { installAutomation, registerPanel } from './ui/automation';
+import { Presenter } from './engine/page/present';
+import { Renderer } from './engine/page/renderer';
+import { studentHost } from './engine/page/student-host';
 import { isolatePage } from './isolation';
 import { Demo } from './ui/demo';
+import { makeFoldable } from './ui/side-panels';
 
 async function start() {
   await isolatePage();
@@ -28,6 +29,8 @@ async function start() {
   const code = mountPanel(app, studentHost(renderer, presenter), { starters: STARTERS });
   app.prepend(code.element);
   app.classList.add('with-code');
+  makeFoldable(app, code.element, 'code');
+  makeFoldable(app, app.querySelector<HTMLElement>('.settings-panel')!, 'settings');
   registerPanel(code);
   const names = info.models.map((m) => m.name);
   // The paper's bunny when this deployment has it. A failure shows in the error box.

@@ -1,3 +1,2 @@
 // The vertices moved but the normals left as they were: lit as if never turned.
-export const caughtBy = 'normals';
 export const changes = [['    turn(frame.normals, W, first, end);\n', '']];

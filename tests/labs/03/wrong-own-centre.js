@@ -1,7 +1,6 @@
 // World rotation taken for an object's own turn: each object turned about its own
 // centre and then moved, so an object the object stage put off the origin spins in
 // place instead of going round the origin.
-export const caughtBy = 'about-the-origin';
 export const changes = [
   ['    const p = frame.positions;\n', '    const p = frame.positions;\n    const [cx, cy, cz] = centre(p, first, end);\n'],
   ['      transformPoint(q, W, p[i], p[i + 1], p[i + 2]);\n      p[i] = q[0];\n      p[i + 1] = q[1];\n      p[i + 2] = q[2];',

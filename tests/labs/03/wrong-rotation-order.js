@@ -1,3 +1,2 @@
 // The world rotations applied z first, then y, then x.
-export const caughtBy = 'rotation';
 export const changes = [['multiply(rotationZ(rotate[2]), multiply(rotationY(rotate[1]), rotationX(rotate[0])))', 'multiply(rotationX(rotate[0]), multiply(rotationY(rotate[1]), rotationZ(rotate[2])))']];

@@ -1,4 +1,3 @@
 // Culling with the wrong winding: the faces turned towards the eye are dropped,
 // and the insides of the cubes drawn.
-export const caughtBy = 'culling';
 export const changes = [['  return dot(n, a) < 0;', '  return dot(n, a) > 0;']];

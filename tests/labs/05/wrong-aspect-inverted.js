@@ -1,4 +1,3 @@
 // x scaled by f times the aspect instead of f over it: a wide
 // framebuffer squeezes the picture across where it should widen it.
-export const caughtBy = 'aspect';
 export const changes = [['f / aspect, 0, 0, 0,', 'f * aspect, 0, 0, 0,']];

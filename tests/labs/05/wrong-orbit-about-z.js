@@ -1,6 +1,5 @@
 // The orbit of a z-up textbook: azimuth about z, elevation towards z,
 // so a drag across swings the eye over the target instead of round it.
-export const caughtBy = 'orbit-across';
 export const changes = [
   ['let azimuth = Math.atan2(d[0], d[2]);', 'let azimuth = Math.atan2(d[0], d[1]);'],
   ['let elevation = Math.asin(d[1] / distance);', 'let elevation = Math.asin(d[2] / distance);'],

@@ -1,3 +1,2 @@
 // The depth test the wrong way round: the farthest surface wins.
-export const caughtBy = 'nearest-wins';
 export const changes = [['if (!(z < depth[p])) continue;', 'if (!(z > depth[p])) continue;']];

@@ -1,4 +1,3 @@
 // Nearer or as near: on a tie the surface drawn later wins, and coplanar faces
 // take each other's pixels (z-fighting, here decided the wrong way every time).
-export const caughtBy = 'coplanar';
 export const changes = [['if (!(z < depth[p])) continue;', 'if (!(z <= depth[p])) continue;']];

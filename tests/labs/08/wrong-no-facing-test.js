@@ -1,6 +1,5 @@
 // Only the diffuse term is kept from going negative: a light behind
 // the surface still puts a highlight on it.
-export const caughtBy = 'specular';
 export const changes = [
   [`    if (nl <= 0) continue;
 `, ``],

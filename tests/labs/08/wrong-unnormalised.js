@@ -1,5 +1,4 @@
 // The summed face normals are used as they are: as long as twice the
 // area around the vertex, not unit vectors.
-export const caughtBy = 'vertex-normals';
 export const changes = [[`    normalize(q, q);
     n[v] = q[0];`, `    n[v] = q[0];`]];

@@ -1,6 +1,5 @@
 // A triangle that crosses the near plane is dropped instead of cut:
 // a hole opens wherever a surface comes close to the eye.
-export const caughtBy = 'near-plane';
 export const changes = [[`  if (crossing === 0) return emit(a, b, c, t);
 `, `  if (crossing === 0) return emit(a, b, c, t);
   if (crossing & (1 << NEAR)) return;

@@ -1,6 +1,5 @@
 // The vector to the light points from the light to the surface: the
 // side facing the light is dark and the far side lit.
-export const caughtBy = 'diffuse';
 export const changes = [
   [`      toLight[0] = L[0];
       toLight[1] = L[1];

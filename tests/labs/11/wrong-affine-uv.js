@@ -1,6 +1,5 @@
 // Texture coordinates blended in screen space, without perspective correction: the
 // texture swims and bends across a plane seen at an angle.
-export const caughtBy = 'perspective';
 export const changes = [
   [
     `      const q0 = (e0 / area) * wa, q1 = (e1 / area) * wb, q2 = (e2 / area) * wc;

@@ -1,6 +1,5 @@
 // Clamp treated as repeat: outside [0, 1] the texture starts over instead of
 // stretching its edge texels.
-export const caughtBy = 'clamp';
 export const changes = [
   [
     `  return mode === 'clamp' ? Math.min(Math.max(u, 0), 1) : u - Math.floor(u);`,

@@ -1,6 +1,5 @@
 // Coordinates interpolated in float32 with their whole turns left on: near u =
 // 10 000 a float has 10 bits of fraction left, and texels run together.
-export const caughtBy = 'precision';
 export const changes = [
   [
     `  const su = repeat ? Math.floor(uvs[2 * a]) : 0, sv = repeat ? Math.floor(uvs[2 * a + 1]) : 0;`,

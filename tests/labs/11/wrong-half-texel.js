@@ -1,6 +1,5 @@
 // Bilinear weights taken from texel corners instead of centres: the picture
 // shifts by half a texel.
-export const caughtBy = 'bilinear';
 export const changes = [
   [
     `  const x = wrap(u, t.wrap) * t.width - 0.5, y = wrap(v, t.wrap) * t.height - 0.5;`,

@@ -1,6 +1,5 @@
 // Repeat by the remainder operator: % keeps the sign, so coordinates below zero
 // land outside [0, 1] and texel numbers go negative.
-export const caughtBy = 'repeat';
 export const changes = [
   [
     `  return mode === 'clamp' ? Math.min(Math.max(u, 0), 1) : u - Math.floor(u);`,

@@ -1,5 +1,4 @@
 // v read from the bottom row up: the picture upside down on the surface.
-export const caughtBy = 'nearest';
 export const changes = [
   [
     `  const j = index(Math.floor(wrap(v, t.wrap) * t.height), t.height, t.wrap);`,

@@ -1,4 +1,3 @@
 // The row loop rewritten with a strict bound: the last column of every
 // triangle's box is never drawn.
-export const caughtBy = 'picture';
 export const changes = [['x <= maxX; x++, p++', 'x < maxX; x++, p++']];

@@ -6,5 +6,4 @@ const here = new URL('.', import.meta.url);
 const solution = fs.readFileSync(new URL('solution.js', here), 'utf8');
 const starter = fs.readFileSync(new URL('../../../web/src/labs/13-performance/starter.js', here), 'utf8');
 
-export const caughtBy = 'frame-time';
 export const changes = [[solution, starter]];

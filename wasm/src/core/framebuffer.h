@@ -7,9 +7,9 @@ namespace easel {
 
 struct Framebuffer {
   int width = 0, height = 0;
-  uint32_t* color = nullptr;      // RGBA8, R in the low byte, row 0 at the top
-  float* depth = nullptr;         // window z in [0, 1], smaller is nearer; null without a z-buffer
-  uint16_t* overdraw = nullptr;   // fragments per pixel; null unless the overdraw view is on
+  uint32_t* color = nullptr;     // RGBA8, R in the low byte, row 0 at the top
+  float* depth = nullptr;        // window z in [0, 1], smaller is nearer; null without a z-buffer
+  uint16_t* overdraw = nullptr;  // fragments per pixel; null unless the overdraw view is on
 };
 
 }  // namespace easel

@@ -33,8 +33,7 @@ std::string size_text(uint64_t bytes) {
 // counts them, so that a truncated stream is told apart from a finished one.
 class BitReader {
  public:
-  BitReader(const uint8_t* data, size_t size, size_t start)
-      : begin_(data), p_(data + start), end_(data + size) {}
+  BitReader(const uint8_t* data, size_t size, size_t start) : begin_(data), p_(data + start), end_(data + size) {}
 
   // Afterwards at least 56 bits are buffered: enough for a length code, its extra
   // bits, a distance code and its extra bits (15 + 5 + 15 + 13 = 48).
@@ -53,14 +52,18 @@ class BitReader {
     }
     while (count_ <= 56) {
       uint64_t byte = 0;
-      if (p_ < end_) byte = *p_++; else ++padding_;
+      if (p_ < end_) byte = *p_++;
+      else ++padding_;
       bits_ |= byte << count_;
       count_ += 8;
     }
   }
 
   uint32_t peek(unsigned n) const { return uint32_t(bits_ & ((uint64_t(1) << n) - 1)); }
-  void drop(unsigned n) { bits_ >>= n; count_ -= n; }
+  void drop(unsigned n) {
+    bits_ >>= n;
+    count_ -= n;
+  }
   uint32_t take(unsigned n) {
     uint32_t v = peek(n);
     drop(n);
@@ -210,9 +213,10 @@ constexpr uint16_t kLengthBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  
                                       31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
 constexpr uint8_t kLengthExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
                                       2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-constexpr uint16_t kDistBase[30] = {1,   2,   3,   4,   5,   7,    9,    13,   17,   25,   33,   49,   65,    97,    129,
-                                    193, 257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-constexpr uint8_t kDistExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6,
+constexpr uint16_t kDistBase[30] = {1,    2,    3,    4,    5,    7,    9,    13,    17,    25,
+                                    33,   49,   65,   97,   129,  193,  257,  385,   513,   769,
+                                    1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+constexpr uint8_t kDistExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
                                     6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
 // The order in which a dynamic block sends the code-length code's lengths.
 constexpr uint8_t kCodeLengthOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
@@ -317,7 +321,8 @@ class Inflater {
     if (size_ - at < 4) return truncated();
     const uint8_t* p = data_ + at;
     const uint32_t len = p[0] | p[1] << 8, nlen = p[2] | p[3] << 8;
-    if ((len ^ 0xffff) != nlen) return fail("stored block length " + std::to_string(len) + " does not match its complement");
+    if ((len ^ 0xffff) != nlen)
+      return fail("stored block length " + std::to_string(len) + " does not match its complement");
     if (size_ - at - 4 < len) return truncated();
     if (!out_.room(len)) return too_long();
     out_.bytes(p + 4, len);

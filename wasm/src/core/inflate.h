@@ -15,21 +15,18 @@ namespace easel {
 // both and stops a zip bomb (DEFLATE can reach 1032:1) long before memory runs out.
 constexpr size_t kMaxInflatedBytes = size_t(512) << 20;
 
-inline bool is_gzip(const uint8_t* data, size_t size) {
-  return size >= 2 && data[0] == 0x1f && data[1] == 0x8b;
-}
+inline bool is_gzip(const uint8_t* data, size_t size) { return size >= 2 && data[0] == 0x1f && data[1] == 0x8b; }
 
 // Appends the decompressed bytes of one raw DEFLATE stream to `out`, at most
 // `max_output` of them, and sets `consumed` to the compressed bytes read (the
 // stream ends on a byte boundary). Back-references reach only into what this
 // call wrote. On failure `out` holds partial data and `error` says why.
-bool inflate(const uint8_t* data, size_t size, size_t max_output, std::vector<uint8_t>& out,
-             size_t& consumed, std::string& error);
+bool inflate(const uint8_t* data, size_t size, size_t max_output, std::vector<uint8_t>& out, size_t& consumed,
+             std::string& error);
 
 // Decompresses a gzip file: one member, or several concatenated (as `cat a.gz b.gz`
 // makes), each checked against its CRC-32 and length. `out` is replaced.
-bool gunzip(const uint8_t* data, size_t size, size_t max_output, std::vector<uint8_t>& out,
-            std::string& error);
+bool gunzip(const uint8_t* data, size_t size, size_t max_output, std::vector<uint8_t>& out, std::string& error);
 
 // CRC-32 as gzip uses it (polynomial 0xEDB88320, reflected), continued from `crc`.
 uint32_t crc32(uint32_t crc, const uint8_t* data, size_t size);

@@ -6,7 +6,7 @@
 
 namespace easel {
 
-glm::mat4 view_matrix(const Camera& c);                   // world -> view: the eye at the origin, looking down -z
+glm::mat4 view_matrix(const Camera& c);                      // world -> view: the eye at the origin, looking down -z
 glm::mat4 projection_matrix(const Camera& c, float aspect);  // view -> clip, OpenGL's conventions
 
 struct Scene;

@@ -36,7 +36,8 @@ bool finite_stream(Report& r, const char* name, const Stream<float>& s, int widt
 
 bool stream_length(Report& r, const char* name, size_t have, size_t want, const char* per) {
   if (have == want || have == 0) return true;
-  return r.fail(std::string(name) + " has " + std::to_string(have) + " values; expected " + std::to_string(want) + " (" + per + ")");
+  return r.fail(std::string(name) + " has " + std::to_string(have) + " values; expected " + std::to_string(want) +
+                " (" + per + ")");
 }
 
 // The vertex streams a stage writes: positions and normals from the object and
@@ -61,7 +62,8 @@ bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_
 bool view_output(Report& r, const Frame& f) {
   const uint32_t T = f.list->triangleCount();
   if (f.visible.size() > T)
-    return r.fail("visible has " + std::to_string(f.visible.size()) + " entries, more than the " + std::to_string(T) + " triangles");
+    return r.fail("visible has " + std::to_string(f.visible.size()) + " entries, more than the " + std::to_string(T) +
+                  " triangles");
   return index_range(r, "visible", f.visible, T, "triangle") && finite_stream(r, "faceColor", f.faceColor, 3);
 }
 
@@ -90,7 +92,8 @@ bool screen_output(Report& r, const Frame& f) {
     if (!(f.screenZ[v] >= 0 && f.screenZ[v] <= 1))
       return r.fail(element("screenZ", v) + " = " + std::to_string(f.screenZ[v]) + " is outside 0..1 (window depth)");
     if (!(f.screenInvW[v] > 0 && std::isfinite(f.screenInvW[v])))
-      return r.fail(element("screenInvW", v) + " = " + std::to_string(f.screenInvW[v]) + " must be a positive finite 1/w");
+      return r.fail(element("screenInvW", v) + " = " + std::to_string(f.screenInvW[v]) +
+                    " must be a positive finite 1/w");
   }
   return true;
 }
@@ -100,8 +103,8 @@ bool raster_output(Report& r, const Frame& f) {
   if (!t.depth) return true;
   for (size_t i = 0, n = size_t(t.width) * t.height; i < n; ++i)
     if (!(t.depth[i] >= 0 && t.depth[i] <= 1))
-      return r.fail(element("depth", i) + " (pixel " + std::to_string(i % t.width) + ", " + std::to_string(i / t.width) +
-                    ") = " + std::to_string(t.depth[i]) + " is outside 0..1");
+      return r.fail(element("depth", i) + " (pixel " + std::to_string(i % t.width) + ", " +
+                    std::to_string(i / t.width) + ") = " + std::to_string(t.depth[i]) + " is outside 0..1");
   return true;
 }
 

@@ -47,7 +47,7 @@ T* fit_stream(Stream<T>& s, size_t n, bool needed) {
 struct Frame {
   const TriangleList* list = nullptr;  // the scene's triangles, in object space
   const Options* options = nullptr;
-  uint32_t streams = 0;                // StreamBit set the active stages need
+  uint32_t streams = 0;  // StreamBit set the active stages need
 
   // Vertex streams (3 floats per vertex unless noted), filled from the list before
   // the first stage; object, world and view transform them in place; screen
@@ -59,9 +59,9 @@ struct Frame {
   Stream<float> tangent;   // unit tangents, view space      (kTangent)
 
   // Triangle streams.
-  Stream<float> faceColor;   // lit r g b per triangle (flat shading, 3 per triangle)
-  Stream<uint32_t> visible;  // triangles kept by culling, in draw order (view stage)
-  Stream<uint64_t> sortKeys; // painter's algorithm: depth key and triangle, per visible triangle
+  Stream<float> faceColor;    // lit r g b per triangle (flat shading, 3 per triangle)
+  Stream<uint32_t> visible;   // triangles kept by culling, in draw order (view stage)
+  Stream<uint64_t> sortKeys;  // painter's algorithm: depth key and triangle, per visible triangle
 
   // Screen stage output, per screen vertex (V plus clip vertices).
   Stream<int32_t> screenXY;   // x y in 24.8 fixed point pixels: snapped to 1/256
@@ -75,10 +75,10 @@ struct Frame {
   // Per-frame constants, set before the first stage (pipeline/camera.h).
   glm::mat4 viewMatrix{1.0f};
   glm::mat4 projMatrix{1.0f};
-  Lights lights;       // in view space
+  Lights lights;  // in view space
   Material material;
-  const Texture* texture = nullptr;   // null when the scene has none
-  const float* heightMap = nullptr;   // texture-sized heights in [0, 1], for bump
+  const Texture* texture = nullptr;  // null when the scene has none
+  const float* heightMap = nullptr;  // texture-sized heights in [0, 1], for bump
 
   Framebuffer target;
 

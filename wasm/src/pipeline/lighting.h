@@ -35,8 +35,8 @@ inline glm::vec3 direction_or(const glm::vec3& d, const glm::vec3& otherwise) {
 
 // I = ka*albedo + sum over lights of (kd*max(N.L,0)*albedo + ks*max(R.V,0)^n) * light colour.
 // p is the view-space point (the eye is at the origin), n a unit normal.
-inline glm::vec3 phong(const glm::vec3& p, const glm::vec3& n, const glm::vec3& albedo,
-                       const Material& m, const Lights& lights) {
+inline glm::vec3 phong(const glm::vec3& p, const glm::vec3& n, const glm::vec3& albedo, const Material& m,
+                       const Lights& lights) {
   glm::vec3 v = direction_or(-p, glm::vec3(0, 0, 1));  // towards the eye
   glm::vec3 c = m.ambient * albedo;
   for (int i = 0; i < lights.count; ++i) {

@@ -18,9 +18,9 @@ struct Camera {
   float eye[3] = {0, 0, 3};
   float target[3] = {0, 0, 0};
   float up[3] = {0, 1, 0};
-  float fovY = 45;         // degrees
-  float orthoHeight = 0;   // orthographic: the height seen; 0 takes what fovY sees at the target
-  float near = 0, far = 0; // 0: fitted to the scene's bounds
+  float fovY = 45;          // degrees
+  float orthoHeight = 0;    // orthographic: the height seen; 0 takes what fovY sees at the target
+  float near = 0, far = 0;  // 0: fitted to the scene's bounds
   Projection projection = Projection::Perspective;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/allocations.h"
+#include "core/clock.h"
 #include "pipeline/camera.h"
 #include "pipeline/lines.h"
 #include "pipeline/raster/raster.h"
@@ -13,8 +14,7 @@ namespace easel {
 namespace {
 
 bool needs_normals(const Options& o) {
-  return o.debug == Debug::Normals ||
-         (o.shading != Shading::Wireframe && o.shading != Shading::Flat);
+  return o.debug == Debug::Normals || (o.shading != Shading::Wireframe && o.shading != Shading::Flat);
 }
 
 }  // namespace
@@ -89,9 +89,11 @@ void Pipeline::beginFrame(int target) {
   Framebuffer& t = frame_.target;
   t.color = color_[target].data();
   const size_t pixels = size_t(t.width) * t.height;
+  const double start = now_ms();
   std::fill(t.color, t.color + pixels, options.background);
   if (t.depth) std::fill(t.depth, t.depth + pixels, 1.0f);
   if (t.overdraw) std::fill(t.overdraw, t.overdraw + pixels, uint16_t(0));
+  clearMs_ = now_ms() - start;
 }
 
 void Pipeline::beginOutsideFrame(int target) {
@@ -118,8 +120,7 @@ void Pipeline::runStage(Stage stage) {
       if (options.shading == Shading::Wireframe) {
         edges_to_lines(frame_);
         raster_wire(frame_);
-      }
-      else if (options.raster == RasterVariant::DDA) raster_dda(frame_);
+      } else if (options.raster == RasterVariant::DDA) raster_dda(frame_);
       else raster_halfspace(frame_);
       if (frame_.target.overdraw) resolve_overdraw(frame_);
       return;

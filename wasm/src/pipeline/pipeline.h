@@ -33,6 +33,9 @@ class Pipeline {
   void endFrame();
 
   const FrameStats& stats() const { return stats_; }
+  // How long the last beginFrame spent clearing the colour, depth and overdraw
+  // buffers, in ms: the profiler's row of its own, apart from the frame's setup.
+  double clearMs() const { return clearMs_; }
   uint32_t* colorBuffer(int target) { return color_[target].data(); }
   const Frame& frame() const { return frame_; }
   Frame& frame() { return frame_; }
@@ -53,8 +56,9 @@ class Pipeline {
   Stream<uint16_t> overdraw_;
   FrameStats stats_;
   uint64_t allocationsAtBegin_ = 0;
-  Options fitted_;  // the options with near/far fitted to the scene
+  Options fitted_;        // the options with near/far fitted to the scene
   bool outside_ = false;  // the frame is drawn by the page's own renderer
+  double clearMs_ = 0;
 };
 
 }  // namespace easel

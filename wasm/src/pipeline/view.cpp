@@ -89,7 +89,8 @@ void light_vertices(Frame& f) {
   const bool modelColors = f.list->hasColors();
   const glm::vec3 albedo = f.options->shading == Shading::Textured ? glm::vec3(1.0f) : f.material.albedo;
   for (uint32_t v = 0, V = f.vertexCount(); v < V; ++v) {
-    glm::vec3 rgb = phong(at(f.position, v), at(f.normal, v), modelColors ? at(f.color, v) : albedo, f.material, f.lights);
+    glm::vec3 rgb =
+        phong(at(f.position, v), at(f.normal, v), modelColors ? at(f.color, v) : albedo, f.material, f.lights);
     std::memcpy(&f.color[3 * v], &rgb, sizeof rgb);
   }
 }

@@ -21,7 +21,7 @@ namespace reference {
 
 namespace {
 
-constexpr double kSubpixel = 256;          // vertices snap to 1/256 pixel
+constexpr double kSubpixel = 256;                // vertices snap to 1/256 pixel
 constexpr double kBandPixels = 1099511627776.0;  // 2^40: snapped coordinates stay below 2^49
 
 enum Plane { kNear, kFar, kLeft, kRight, kBottom, kTop, kPlanes };

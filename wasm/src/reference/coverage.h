@@ -28,10 +28,10 @@ constexpr int64_t kSub = 256;
 inline int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 struct Edges {
-  Wide e0[3];           // oriented E_i at the first centre of the box (inside: E >= 0)
+  Wide e0[3];  // oriented E_i at the first centre of the box (inside: E >= 0)
   Wide stepX[3], stepY[3];
-  bool tieIn[3];        // does a centre exactly on edge i count (a top or left edge)?
-  Wide area;            // twice the area, made positive
+  bool tieIn[3];  // does a centre exactly on edge i count (a top or left edge)?
+  Wide area;      // twice the area, made positive
   int minX, maxX, minY, maxY;
 };
 

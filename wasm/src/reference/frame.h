@@ -50,13 +50,13 @@ struct Frame {
   const float* heightMap = nullptr;
   bool modelColors = false;
 
-  std::vector<Vertex> vertices;      // the list's vertices, then those clipping makes
-  uint32_t listVertices = 0;         // how many of them are the list's
-  std::vector<uint32_t> indices;     // 3 per list triangle
-  std::vector<glm::dvec3> faceColor; // flat shading, per list triangle
-  std::vector<uint32_t> visible;     // list triangles kept by culling, in order
-  std::vector<uint32_t> drawTris;    // 3 vertices per triangle to draw, in draw order
-  std::vector<uint32_t> drawIds;     // the list triangle each came from
+  std::vector<Vertex> vertices;       // the list's vertices, then those clipping makes
+  uint32_t listVertices = 0;          // how many of them are the list's
+  std::vector<uint32_t> indices;      // 3 per list triangle
+  std::vector<glm::dvec3> faceColor;  // flat shading, per list triangle
+  std::vector<uint32_t> visible;      // list triangles kept by culling, in order
+  std::vector<uint32_t> drawTris;     // 3 vertices per triangle to draw, in draw order
+  std::vector<uint32_t> drawIds;      // the list triangle each came from
 };
 
 }  // namespace reference

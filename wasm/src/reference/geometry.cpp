@@ -114,7 +114,8 @@ void cull(Frame& f) {
   const uint32_t T = uint32_t(f.indices.size() / 3);
   f.visible.clear();
   for (uint32_t t = 0; t < T; ++t)
-    if (!f.options.cull || front_facing(f.vertices[f.indices[3 * t]].pos, face_normal(f, t), f.options.camera.projection))
+    if (!f.options.cull ||
+        front_facing(f.vertices[f.indices[3 * t]].pos, face_normal(f, t), f.options.camera.projection))
       f.visible.push_back(t);
 }
 
@@ -122,7 +123,8 @@ void cull(Frame& f) {
 void light_faces(Frame& f) {
   f.faceColor.assign(f.indices.size() / 3, glm::dvec3(0.0));
   for (uint32_t t : f.visible) {
-    const Vertex &a = f.vertices[f.indices[3 * t]], &b = f.vertices[f.indices[3 * t + 1]], &c = f.vertices[f.indices[3 * t + 2]];
+    const Vertex &a = f.vertices[f.indices[3 * t]], &b = f.vertices[f.indices[3 * t + 1]],
+                 &c = f.vertices[f.indices[3 * t + 2]];
     const glm::dvec3 albedo = f.modelColors ? (a.col + b.col + c.col) / 3.0 : f.material.albedo;
     glm::dvec3 n = face_normal(f, t);
     const double len = glm::length(n);

@@ -103,7 +103,8 @@ bool probe(const Picture& picture, int x, int y, Sample& out) {
     const double z = glm::dot(b, depths(f, v));
     if (!nearer(z, out.z, out.id == kNoTriangle)) continue;
     const glm::dvec3 l = perspective_weights(f, v, b);
-    out = Sample{f.drawIds[i], z, b, l, l.x * f.vertices[v[0]].uv + l.y * f.vertices[v[1]].uv + l.z * f.vertices[v[2]].uv};
+    out = Sample{f.drawIds[i], z, b, l,
+                 l.x * f.vertices[v[0]].uv + l.y * f.vertices[v[1]].uv + l.z * f.vertices[v[2]].uv};
   }
   return out.id != kNoTriangle;
 }

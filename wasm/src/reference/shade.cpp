@@ -43,8 +43,12 @@ Footprint footprint(glm::dvec2 uv, const Texture& t) {
   const double x = wrap_unit(uv.x, t.wrap) * t.width - 0.5, y = wrap_unit(uv.y, t.wrap) * t.height - 0.5;
   const double fx0 = std::floor(x), fy0 = std::floor(y);
   const int ix = int(fx0), iy = int(fy0);
-  return {wrap_index(ix, t.width, t.wrap), wrap_index(ix + 1, t.width, t.wrap), wrap_index(iy, t.height, t.wrap),
-          wrap_index(iy + 1, t.height, t.wrap), x - fx0, y - fy0};
+  return {wrap_index(ix, t.width, t.wrap),
+          wrap_index(ix + 1, t.width, t.wrap),
+          wrap_index(iy, t.height, t.wrap),
+          wrap_index(iy + 1, t.height, t.wrap),
+          x - fx0,
+          y - fy0};
 }
 
 int nearest_index(double u, int n, Wrap wrap) { return wrap_index(int(std::floor(wrap_unit(u, wrap) * n)), n, wrap); }
@@ -111,7 +115,9 @@ glm::dvec2 height_gradient(const float* h, const Texture& t, glm::dvec2 uv) {
   return glm::dvec2(glm::mix(h10 - h00, h11 - h01, q.fy), glm::mix(h01 - h00, h11 - h10, q.fx));
 }
 
-uint32_t pack_rgb(const glm::dvec3& c) { return 0xff000000u | to_byte(c.x) | (to_byte(c.y) << 8) | (to_byte(c.z) << 16); }
+uint32_t pack_rgb(const glm::dvec3& c) {
+  return 0xff000000u | to_byte(c.x) | (to_byte(c.y) << 8) | (to_byte(c.z) << 16);
+}
 
 glm::dvec3 perspective_weights(const Frame& f, const uint32_t* v, const glm::dvec3& b) {
   const glm::dvec3 q = b * glm::dvec3(f.vertices[v[0]].invW, f.vertices[v[1]].invW, f.vertices[v[2]].invW);

@@ -151,8 +151,8 @@ class ObjReader {
       return bad_corner(token);
     out[1] = out[2] = kAbsent;
     return index(token, field[0], d_.positions.size() / 3, "face index", "vertices", out[0]) &&
-           (field[1].empty() || index(token, field[1], d_.uvs.size() / 2, "texture coordinate index",
-                                      "texture coordinates", out[1])) &&
+           (field[1].empty() ||
+            index(token, field[1], d_.uvs.size() / 2, "texture coordinate index", "texture coordinates", out[1])) &&
            (field[2].empty() || index(token, field[2], d_.normals.size() / 3, "normal index", "normals", out[2]));
   }
 

@@ -31,7 +31,7 @@ class Lines {
     return true;
   }
   size_t number() const { return number_; }  // of the line last returned
-  const char* rest() const { return p_; }     // the first byte after that line
+  const char* rest() const { return p_; }    // the first byte after that line
 
  private:
   const char* p_;

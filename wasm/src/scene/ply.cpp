@@ -167,7 +167,8 @@ class HeaderReader {
       p.list = true;
       const std::string_view count_type = tokens.next();
       if (!find_type(count_type, p.count_type)) return fail("unknown list count type " + text::quoted(count_type));
-      if (!info(p.count_type).integer) return fail("list count type " + text::quoted(count_type) + " is not an integer type");
+      if (!info(p.count_type).integer)
+        return fail("list count type " + text::quoted(count_type) + " is not an integer type");
       type = tokens.next();
     }
     if (type.empty()) return fail("'property' needs a type and a name");
@@ -403,8 +404,8 @@ class BodyReader {
     for (const Element& e : l_.elements) {
       uint64_t least = 0;
       for (const Property& p : e.properties) least += Values::min_size(p.list ? p.count_type : p.type);
-      const std::string where = "PLY header line " + std::to_string(e.line) + ": element " + e.name + " " +
-                                std::to_string(e.count);
+      const std::string where =
+          "PLY header line " + std::to_string(e.line) + ": element " + e.name + " " + std::to_string(e.count);
       if (least && e.count > budget / least) {
         const uint64_t left = std::min(budget, total);
         return fail(where + " needs at least " + bytes(least) + " each, but " +
@@ -447,8 +448,9 @@ class BodyReader {
     if (e.properties.empty()) return true;  // nothing in the body for it
     for (uint64_t i = 0; i < e.count; ++i) {
       if (!values_.next_element())
-        return fail("PLY element " + e.name + " " + std::to_string(i) + ": the file ends before it, but the header promises " +
-                    std::to_string(e.count) + " " + e.name + " elements (truncated?)");
+        return fail("PLY element " + e.name + " " + std::to_string(i) +
+                    ": the file ends before it, but the header promises " + std::to_string(e.count) + " " + e.name +
+                    " elements (truncated?)");
       for (const Property& p : e.properties)
         if (!(p.list ? list(e, i, p) : scalar(e, i, p))) return false;
       if (!values_.element_done())
@@ -468,8 +470,8 @@ class BodyReader {
   // of its type: NaN or overflow there harms nothing.
   Number next(const Property& p, Type type, double& v) {
     const Number n = values_.value(type, v);
-    const bool harmless = p.role == Role::none && !info(type).integer &&
-                          (n == Number::not_finite || n == Number::out_of_range);
+    const bool harmless =
+        p.role == Role::none && !info(type).integer && (n == Number::not_finite || n == Number::out_of_range);
     return harmless ? Number::ok : n;
   }
 
@@ -484,7 +486,8 @@ class BodyReader {
     if (!std::isfinite(v)) return fail(e, i, &p, "not a finite number (" + text::shown(v) + ")");
     float f;
     if (!to_float(v / p.divisor, f)) return fail(e, i, &p, "too large for a 32-bit float (" + text::shown(v) + ")");
-    if (is_colour(p.role) && !(f >= 0 && f <= 1)) return fail(e, i, &p, "colour " + text::shown(v) + " is outside 0..1");
+    if (is_colour(p.role) && !(f >= 0 && f <= 1))
+      return fail(e, i, &p, "colour " + text::shown(v) + " is outside 0..1");
     const Slot& s = slot_[unsigned(p.role)];
     s.base[size_t(i) * s.stride] = f;
     return true;
@@ -503,8 +506,9 @@ class BodyReader {
       double v;
       const Number item = next(p, p.type, v);
       if (item == Number::missing)
-        return fail(e, i, &p, "the list says " + text::shown(count) + " values, but the " + Values::kContainer +
-                                  " ends after " + std::to_string(k) + Values::kEndHint);
+        return fail(e, i, &p,
+                    "the list says " + text::shown(count) + " values, but the " + Values::kContainer + " ends after " +
+                        std::to_string(k) + Values::kEndHint);
       if (item != Number::ok) return fail(e, i, &p, reason(item, p.type));
       if (p.role == Role::face && !corner(e, i, p, v)) return false;
     }
@@ -513,10 +517,11 @@ class BodyReader {
 
   bool corner(const Element& e, uint64_t i, const Property& p, double v) {
     if (v < 0 || v >= double(l_.vertices))
-      return fail(e, i, &p, "vertex index " + text::shown(v) + " is out of range " +
-                                (l_.vertices ? "(the file has " + std::to_string(l_.vertices) + " vertices: 0.." +
-                                                   std::to_string(l_.vertices - 1) + ")"
-                                             : std::string("(the file has no vertices)")));
+      return fail(e, i, &p,
+                  "vertex index " + text::shown(v) + " is out of range " +
+                      (l_.vertices ? "(the file has " + std::to_string(l_.vertices) + " vertices: 0.." +
+                                         std::to_string(l_.vertices - 1) + ")"
+                                   : std::string("(the file has no vertices)")));
     corners_.push_back(uint32_t(v));
     return true;
   }

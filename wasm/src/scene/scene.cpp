@@ -32,9 +32,7 @@ glm::mat4 ObjectTransform::matrix() const {
   return glm::translate(glm::mat4(1.0f), translate) * rotate_xyz(rotate) * glm::scale(glm::mat4(1.0f), scale);
 }
 
-glm::mat4 WorldTransform::matrix() const {
-  return glm::translate(glm::mat4(1.0f), translate) * rotate_xyz(rotate);
-}
+glm::mat4 WorldTransform::matrix() const { return glm::translate(glm::mat4(1.0f), translate) * rotate_xyz(rotate); }
 
 Lights default_lights() {
   Lights l;
@@ -56,8 +54,8 @@ void Scene::setSingle(Mesh&& mesh) {
 }
 
 bool Scene::hasColors() const {
-  return !objects.empty() &&
-         std::all_of(objects.begin(), objects.end(), [&](const SceneObject& o) { return !meshes[o.mesh].colors.empty(); });
+  return !objects.empty() && std::all_of(objects.begin(), objects.end(),
+                                         [&](const SceneObject& o) { return !meshes[o.mesh].colors.empty(); });
 }
 
 Bounds Scene::worldBounds() const {

@@ -114,9 +114,7 @@ void revolve(Mesh& m, int segments, int rings, Profile profile) {
 // A flat disc of radius 1 at height y, facing up (+1) or down (-1), swept from the
 // rim inward when it faces up and from the centre outward when it faces down.
 void add_cap(Mesh& m, int segments, float y, float facing) {
-  revolve(m, segments, 1, [=](float t) {
-    return ProfilePoint{facing > 0 ? 1 - t : t, y, 0, facing};
-  });
+  revolve(m, segments, 1, [=](float t) { return ProfilePoint{facing > 0 ? 1 - t : t, y, 0, facing}; });
 }
 
 int segments_for(int tessellation) { return tessellation == 0 ? 32 : std::max(tessellation, 3); }

@@ -50,8 +50,8 @@ void spherical_uvs(const Mesh& mesh, float* out) {
 // Per-vertex tangents along +u, from each triangle's uv gradient (Lengyel's method),
 // made orthogonal to the normal. A vertex with no usable gradient gets any vector
 // orthogonal to its normal.
-void tangents_from_uvs(const float* p, const float* n, const float* uv, const uint32_t* idx,
-                       uint32_t triangles, uint32_t vertices, float* out) {
+void tangents_from_uvs(const float* p, const float* n, const float* uv, const uint32_t* idx, uint32_t triangles,
+                       uint32_t vertices, float* out) {
   std::fill(out, out + 3 * vertices, 0.0f);
   for (uint32_t t = 0; t < triangles; ++t) {
     uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
@@ -66,7 +66,8 @@ void tangents_from_uvs(const float* p, const float* n, const float* uv, const ui
   for (uint32_t v = 0; v < vertices; ++v) {
     glm::vec3 nv = load3(n, v), t = load3(out, v);
     t -= nv * glm::dot(nv, t);  // Gram-Schmidt against the normal
-    if (glm::dot(t, t) < 1e-24f) t = std::fabs(nv.x) < 0.9f ? glm::cross(nv, glm::vec3(1, 0, 0)) : glm::cross(nv, glm::vec3(0, 1, 0));
+    if (glm::dot(t, t) < 1e-24f)
+      t = std::fabs(nv.x) < 0.9f ? glm::cross(nv, glm::vec3(1, 0, 0)) : glm::cross(nv, glm::vec3(0, 1, 0));
     store3(out, v, glm::normalize(t));
   }
 }
@@ -95,7 +96,8 @@ void TriangleList::assemble(const Scene& scene, uint32_t streams) {
   const bool rebuilt = builtVersion_ != scene.version;
   if (rebuilt) {
     builtStreams_ = 0;
-    gather(scene, positions, 3, [](const Mesh& m, float* out) { std::copy(m.positions.begin(), m.positions.end(), out); });
+    gather(scene, positions, 3,
+           [](const Mesh& m, float* out) { std::copy(m.positions.begin(), m.positions.end(), out); });
     size_t triangles = 0;
     for (const SceneObject& o : scene.objects) triangles += scene.meshes[o.mesh].triangleCount();
     indices.resize(triangles * 3);
@@ -106,14 +108,18 @@ void TriangleList::assemble(const Scene& scene, uint32_t streams) {
       dst = std::transform(m.indices.begin(), m.indices.end(), dst, [base](uint32_t i) { return i + base; });
       base += uint32_t(m.vertexCount());
     }
-    if (scene.hasColors()) gather(scene, colors, 3, [](const Mesh& m, float* out) { std::copy(m.colors.begin(), m.colors.end(), out); });
+    if (scene.hasColors())
+      gather(scene, colors, 3, [](const Mesh& m, float* out) { std::copy(m.colors.begin(), m.colors.end(), out); });
     else colors.clear();
     builtVersion_ = scene.version;
   }
   if (streams & kTangent) streams |= kNormal | kUV;  // tangents are built from both
   if ((streams & kNormal) && !(builtStreams_ & kNormal)) {
     gather(scene, normals, 3, [](const Mesh& m, float* out) {
-      if (!m.normals.empty()) { std::copy(m.normals.begin(), m.normals.end(), out); return; }
+      if (!m.normals.empty()) {
+        std::copy(m.normals.begin(), m.normals.end(), out);
+        return;
+      }
       std::vector<float> n;  // only when the scene changes or normals are first asked for
       average_normals(m.positions, m.indices, n);
       std::copy(n.begin(), n.end(), out);
@@ -127,13 +133,23 @@ void TriangleList::assemble(const Scene& scene, uint32_t streams) {
   }
   if ((streams & kTangent) && !(builtStreams_ & kTangent)) {
     tangents.resize(positions.size());
-    tangents_from_uvs(positions.data(), normals.data(), uvs.data(), indices.data(), triangleCount(), vertexCount(), tangents.data());
+    tangents_from_uvs(positions.data(), normals.data(), uvs.data(), indices.data(), triangleCount(), vertexCount(),
+                      tangents.data());
   }
   builtStreams_ |= streams & (kNormal | kUV | kTangent);
   // Release what no active stage reads, so the heap holds only what the scene needs.
-  if (!(streams & kNormal)) { Stream<float>().swap(normals); builtStreams_ &= ~kNormal; }
-  if (!(streams & kUV)) { Stream<float>().swap(uvs); builtStreams_ &= ~kUV; }
-  if (!(streams & kTangent)) { Stream<float>().swap(tangents); builtStreams_ &= ~kTangent; }
+  if (!(streams & kNormal)) {
+    Stream<float>().swap(normals);
+    builtStreams_ &= ~kNormal;
+  }
+  if (!(streams & kUV)) {
+    Stream<float>().swap(uvs);
+    builtStreams_ &= ~kUV;
+  }
+  if (!(streams & kTangent)) {
+    Stream<float>().swap(tangents);
+    builtStreams_ &= ~kTangent;
+  }
 
   objects.resize(scene.objects.size());
   uint32_t first = 0;

@@ -6,16 +6,34 @@
 //
 // The options of set(), their names and their check live in options.ts: one module
 // for both boundaries (window.easel on the page, this in the render thread).
-import { CORE_RASTERS, DEBUG_VIEWS, LIGHT_KINDS, PROJECTIONS, RASTERS, SHADINGS, TEXTURE_FILTERS, TEXTURE_WRAPS, checkOptions, oneOf } from './options';
-import type { CameraOptions, DebugView, Light, Material, Options } from './options';
-export { CORE_RASTERS, DEBUG_VIEWS, SHADINGS } from './options';
-export type { CameraOptions, DebugView, Light, Material, Options, Shading } from './options';
+import {
+  CORE_RASTERS,
+  DEBUG_VIEWS,
+  LIGHT_KINDS,
+  PROJECTIONS,
+  RASTERS,
+  SHADINGS,
+  TEXTURE_FILTERS,
+  TEXTURE_WRAPS,
+  checkOptions,
+  oneOf,
+  type CameraOptions,
+  type DebugView,
+  type Light,
+  type Material,
+  type Options,
+} from './options';
+import type { EaselModule } from './easel-module';
 
 export const STAGES = ['object', 'world', 'view', 'screen', 'raster'] as const;
 export type StageName = (typeof STAGES)[number];
 
+/** What easel_scene_version() tells apart, by their number in the C API. */
+export const SCENE_PARTS = ['geometry', 'texture'] as const;
+
 export const STREAMS = ['position', 'normal', 'color', 'uv', 'tangent', 'depth'] as const;
 export const SHAPES = ['tetrahedron', 'cube', 'cylinder', 'cone', 'sphere', 'torus', 'teapot'] as const;
+export type ShapeName = (typeof SHAPES)[number];
 export const TEXTURES = ['checker', 'bricks', 'noise'] as const;
 
 export interface MeshInput {
@@ -37,6 +55,13 @@ export interface Stats {
   streams: string[];
 }
 
+export interface SceneTexture {
+  width: number;
+  height: number;
+  filter: (typeof TEXTURE_FILTERS)[number];
+  wrap: (typeof TEXTURE_WRAPS)[number];
+}
+
 export interface Pixels {
   width: number;
   height: number;
@@ -53,19 +78,25 @@ export interface ScreenOutput {
   vertexColors: Float32Array | null;
 }
 
-// The Emscripten module: its exports are looked up by name.
-type Module = Record<string, any>;
-
 export class EaselCore {
-  readonly module: Module;
+  readonly module: EaselModule;
   private rasterName = 'halfspace';
   private debugName: DebugView = 'none';
   private scratch = 0; // 64 bytes of heap for passing small arrays
-  private scratchView = new Float32Array(0); // over them, made again when the heap grows
-  private readonly lastStats: Stats = { trianglesIn: 0, trianglesDrawn: 0, pixelsWritten: 0, allocationsLastFrame: 0, heapBytes: 0, streamBytes: 0, streams: [] };
+  private scratchView: Float32Array<ArrayBufferLike> = new Float32Array(0); // over them, made again when the heap grows
+  private readonly lastStats: Stats = {
+    trianglesIn: 0,
+    trianglesDrawn: 0,
+    pixelsWritten: 0,
+    allocationsLastFrame: 0,
+    heapBytes: 0,
+    streamBytes: 0,
+    streams: [],
+  };
   private streamBits = 0;
+  private readonly sceneTexture: SceneTexture = { width: 0, height: 0, filter: 'nearest', wrap: 'repeat' };
 
-  constructor(module: Module) {
+  constructor(module: EaselModule) {
     this.module = module;
     this.scratch = module._malloc(64);
   }
@@ -110,8 +141,10 @@ export class EaselCore {
   loadMesh(mesh: MeshInput): { vertices: number; triangles: number } {
     if (!(mesh?.positions instanceof Float32Array)) throw new Error('loadMesh: positions must be a Float32Array');
     if (!(mesh.indices instanceof Uint32Array)) throw new Error('loadMesh: indices must be a Uint32Array');
-    if (mesh.positions.length % 3) throw new Error(`loadMesh: positions has ${mesh.positions.length} numbers, not a multiple of 3`);
-    if (mesh.indices.length % 3) throw new Error(`loadMesh: indices has ${mesh.indices.length} entries, not a multiple of 3`);
+    if (mesh.positions.length % 3)
+      throw new Error(`loadMesh: positions has ${mesh.positions.length} numbers, not a multiple of 3`);
+    if (mesh.indices.length % 3)
+      throw new Error(`loadMesh: indices has ${mesh.indices.length} entries, not a multiple of 3`);
     const vertices = mesh.positions.length / 3;
     const optional: [string, Float32Array | undefined, number][] = [
       ['normals', mesh.normals, 3],
@@ -130,7 +163,7 @@ export class EaselCore {
       const m = this.module;
       this.check(m._easel_load_mesh(ptrs[0], vertices, ptrs[1], mesh.indices.length / 3, ptrs[2], ptrs[3], ptrs[4]));
     } finally {
-      ptrs.forEach((p) => p && this.module._free(p));
+      for (const p of ptrs) if (p) this.module._free(p);
     }
     return this.meshCounts();
   }
@@ -161,7 +194,8 @@ export class EaselCore {
   /** Both transforms of an object from 15 numbers (scale, rotate, translate, then world
    * rotate and translate), allocating nothing: a lab scene is posed this way every frame. */
   setPose(object: number, pose: ArrayLike<number>): void {
-    if (this.scratchView.buffer !== this.module.HEAPU8.buffer) this.scratchView = new Float32Array(this.module.HEAPU8.buffer, this.scratch, 16);
+    if (this.scratchView.buffer !== this.module.HEAPU8.buffer)
+      this.scratchView = new Float32Array(this.module.HEAPU8.buffer, this.scratch, 16);
     for (let i = 0; i < 15; i++) this.scratchView[i] = pose[i];
     const p = this.scratch;
     this.check(this.module._easel_set_object_transform(object, p, p + 12, p + 24));
@@ -173,9 +207,11 @@ export class EaselCore {
   setTexture(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number): void {
     if (rgba.length !== width * height * 4)
       throw new Error(`setTexture: ${rgba.length} bytes for ${width}x${height} texels (need ${width * height * 4})`);
-    this.check(this.withBytes(new Uint8Array(rgba.buffer, rgba.byteOffset, rgba.length), (p) =>
-      this.module._easel_set_texture_rgba(p, width, height),
-    ));
+    this.check(
+      this.withBytes(new Uint8Array(rgba.buffer, rgba.byteOffset, rgba.length), (p) =>
+        this.module._easel_set_texture_rgba(p, width, height),
+      ),
+    );
   }
 
   makeTexture(name: string, size = 256): void {
@@ -190,7 +226,8 @@ export class EaselCore {
   set(o: Options): void {
     checkOptions(o);
     const m = this.module;
-    if (o.width !== undefined || o.height !== undefined) this.check(m._easel_set_size(o.width ?? this.width, o.height ?? this.height));
+    if (o.width !== undefined || o.height !== undefined)
+      this.check(m._easel_set_size(o.width ?? this.width, o.height ?? this.height));
     if (o.shading !== undefined) this.check(m._easel_set_shading(SHADINGS.indexOf(o.shading)));
     if (o.raster !== undefined) {
       const core = CORE_RASTERS.indexOf(o.raster as (typeof CORE_RASTERS)[number]);
@@ -223,7 +260,15 @@ export class EaselCore {
 
   private setMaterial(mat: Material): void {
     const p = this.floats(mat.albedo ?? [0.8, 0.8, 0.8]);
-    this.check(this.module._easel_set_material(p, mat.ambient ?? 0.12, mat.diffuse ?? 0.85, mat.specular ?? 0.35, mat.shininess ?? 32));
+    this.check(
+      this.module._easel_set_material(
+        p,
+        mat.ambient ?? 0.12,
+        mat.diffuse ?? 0.85,
+        mat.specular ?? 0.35,
+        mat.shininess ?? 32,
+      ),
+    );
   }
 
   private setLights(lights: Light[]): void {
@@ -245,7 +290,18 @@ export class EaselCore {
   private setCamera(c: CameraOptions): void {
     const projection = PROJECTIONS.indexOf(c.projection ?? 'perspective');
     const p = this.floats([...c.eye, ...c.target, ...(c.up ?? [0, 1, 0])]);
-    this.check(this.module._easel_set_camera(p, p + 12, p + 24, c.fovY ?? 45, c.orthoHeight ?? 0, c.near ?? 0, c.far ?? 0, projection));
+    this.check(
+      this.module._easel_set_camera(
+        p,
+        p + 12,
+        p + 24,
+        c.fovY ?? 45,
+        c.orthoHeight ?? 0,
+        c.near ?? 0,
+        c.far ?? 0,
+        projection,
+      ),
+    );
   }
 
   /** Names of the variants of a stage. */
@@ -285,6 +341,16 @@ export class EaselCore {
     return new Uint8ClampedArray(this.module.HEAPU8.buffer, this.module._easel_color_buffer(target), n);
   }
 
+  /** How long the frame begun last spent clearing its buffers, in ms (part of beginFrame). */
+  clearMs(): number {
+    return this.module._easel_frame_clear_ms();
+  }
+
+  /** Where colour buffer `target` starts in memory: a view kept over it stays good while this and the size do. */
+  colorAddress(target: 0 | 1): number {
+    return this.module._easel_color_buffer(target);
+  }
+
   /** A copy of the colour buffer. */
   pixels(target: 0 | 1 = 0): Pixels {
     return { width: this.width, height: this.height, rgba: this.colorView(target).slice() };
@@ -296,6 +362,39 @@ export class EaselCore {
     if (!ptr) throw new Error("overdraw: the last frame was not drawn with debug: 'overdraw'");
     const counts = new Uint16Array(this.module.HEAPU8.buffer, ptr, this.width * this.height).slice();
     return { width: this.width, height: this.height, counts };
+  }
+
+  /** The frame's overdraw buffer in place, for a renderer outside the module to write its counts into (debug 'overdraw'). */
+  overdrawTarget(): Uint16Array<ArrayBufferLike> {
+    return new Uint16Array(this.module.HEAPU8.buffer, this.module._easel_overdraw_buffer(), this.width * this.height);
+  }
+
+  /** The versions a renderer that keeps its own copy of the scene watches: its triangles', its texture's. */
+  sceneVersion(part: (typeof SCENE_PARTS)[number]): number {
+    return this.module._easel_scene_version(SCENE_PARTS.indexOf(part));
+  }
+
+  /** The scene's texture as a renderer outside the module samples it (width 0 without one): one object, updated in place. */
+  texture(): SceneTexture {
+    const m = this.module,
+      t = this.sceneTexture,
+      sampler = m._easel_texture_sampler();
+    t.width = m._easel_texture_width();
+    t.height = m._easel_texture_height();
+    t.filter = TEXTURE_FILTERS[sampler & 1];
+    t.wrap = TEXTURE_WRAPS[sampler >> 1];
+    return t;
+  }
+
+  /** The texture's RGBA8 texels, viewed in place. */
+  texels(): Uint8Array<ArrayBufferLike> {
+    const { width, height } = this.texture();
+    return new Uint8Array(this.module.HEAPU8.buffer, this.module._easel_texture_texels(), width * height * 4);
+  }
+
+  /** The contract check of the frame's streams after `stage`: null when they hold, else what is wrong. */
+  checkStage(stage: StageName): string | null {
+    return this.module._easel_check_stage(STAGES.indexOf(stage)) === 0 ? null : this.lastError();
   }
 
   /** Window depth per pixel of the last frame, or null without a z-buffer. */
@@ -357,7 +456,11 @@ export class EaselCore {
   }
 
   private check(rc: number): void {
-    if (rc !== 0) throw new Error(this.module.UTF8ToString(this.module._easel_last_error()));
+    if (rc !== 0) throw new Error(this.lastError());
+  }
+
+  private lastError(): string {
+    return this.module.UTF8ToString(this.module._easel_last_error());
   }
 
   private floats(values: number[]): number {
@@ -382,7 +485,7 @@ export class EaselCore {
   }
 
   private withString<T>(s: string, fn: (ptr: number) => T): T {
-    return this.withBytes(new TextEncoder().encode(s + '\0'), fn);
+    return this.withBytes(new TextEncoder().encode(`${s}\0`), fn);
   }
 
   // ---- Reference and error --------------------------------------------------
@@ -397,18 +500,32 @@ export class EaselCore {
 
   /** A copy of the reference's colour buffer (RGBA8). */
   referencePixels(): Pixels {
-    const m = this.module, w = m._easel_reference_width(), h = m._easel_reference_height();
-    return { width: w, height: h, rgba: new Uint8ClampedArray(m.HEAPU8.buffer, m._easel_reference_color(), w * h * 4).slice() };
+    const m = this.module,
+      w = m._easel_reference_width(),
+      h = m._easel_reference_height();
+    return {
+      width: w,
+      height: h,
+      rgba: new Uint8ClampedArray(m.HEAPU8.buffer, m._easel_reference_color(), w * h * 4).slice(),
+    };
   }
 
   /** The reference's window depth per pixel, in double; 1 where nothing was drawn. */
   referenceDepth(): Float64Array {
-    return new Float64Array(this.module.HEAPU8.buffer, this.module._easel_reference_depth(), this.referenceSize()).slice();
+    return new Float64Array(
+      this.module.HEAPU8.buffer,
+      this.module._easel_reference_depth(),
+      this.referenceSize(),
+    ).slice();
   }
 
   /** Triangles covering each pixel centre in the reference, with no depth test (as overdraw() counts). */
   referenceCoverage(): Uint16Array {
-    return new Uint16Array(this.module.HEAPU8.buffer, this.module._easel_reference_coverage(), this.referenceSize()).slice();
+    return new Uint16Array(
+      this.module.HEAPU8.buffer,
+      this.module._easel_reference_coverage(),
+      this.referenceSize(),
+    ).slice();
   }
 
   /** The list triangle that won each pixel in the reference, 0xffffffff where none. */
@@ -419,7 +536,8 @@ export class EaselCore {
   /** The reference's snapped screen position of each vertex of the triangle list: x, y in
    * pixels per vertex, NaN for vertices no drawn triangle uses. */
   referenceScreenXY(): Float64Array {
-    const m = this.module, n = m._easel_reference_vertex_count();
+    const m = this.module,
+      n = m._easel_reference_vertex_count();
     return new Float64Array(m.HEAPU8.buffer, m._easel_reference_screen_xy(), 2 * n).slice();
   }
 
@@ -442,21 +560,33 @@ export class EaselCore {
    * triangle won each pixel, then the frame again, so that depth(), overdraw() and
    * stats() are the measured frame's afterwards.
    */
-  error(target: 0 | 1 = 0): { coverage: number; maxDiff: number; meanDiff: number; psnr: number; depthOrder: number;
-                               winnerDiffers: number; coverageDiffers: number; pixels: number } {
+  error(target: 0 | 1 = 0): {
+    coverage: number;
+    maxDiff: number;
+    meanDiff: number;
+    psnr: number;
+    depthOrder: number;
+    winnerDiffers: number;
+    coverageDiffers: number;
+    pixels: number;
+  } {
     return this.errorFigures((out) => this.module._easel_error(target, out));
   }
 
   /** The same figures for any picture of the reference's size, with the same frame in the
    * 'triangles' view for the depth-order figures (without it they are -1). */
-  pictureError(rgba: Uint8ClampedArray | Uint8Array, ids?: Uint8ClampedArray | Uint8Array): ReturnType<EaselCore['error']> {
+  pictureError(
+    rgba: Uint8ClampedArray | Uint8Array,
+    ids?: Uint8ClampedArray | Uint8Array,
+  ): ReturnType<EaselCore['error']> {
     const bytes = this.referenceSize() * 4;
-    if (rgba.length !== bytes || (ids && ids.length !== bytes)) throw new Error(`pictureError: pictures must have ${bytes} bytes, the reference's size`);
+    if (rgba.length !== bytes || (ids && ids.length !== bytes))
+      throw new Error(`pictureError: pictures must have ${bytes} bytes, the reference's size`);
     const pictures = [rgba, ids].map((a) => (a ? this.copyIn(a) : 0));
     try {
       return this.errorFigures((out) => this.module._easel_picture_error(pictures[0], pictures[1], out));
     } finally {
-      pictures.forEach((p) => p && this.module._free(p));
+      for (const p of pictures) if (p) this.module._free(p);
     }
   }
 
@@ -469,7 +599,8 @@ export class EaselCore {
     try {
       this.check(run(p));
       const [coverage, maxDiff, meanDiff, psnr, depthOrder, winnerDiffers, coverageDiffers, pixels] = Array.from(
-        new Float64Array(this.module.HEAPU8.buffer, p, 8));
+        new Float64Array(this.module.HEAPU8.buffer, p, 8),
+      );
       return { coverage, maxDiff, meanDiff, psnr, depthOrder, winnerDiffers, coverageDiffers, pixels };
     } finally {
       this.module._free(p);

@@ -13,6 +13,9 @@ import type { EaselCore, MeshInput } from './core';
 
 export type Vec3 = [number, number, number];
 
+/** The colour every lab's picture is drawn on, the page's and the checks' alike. */
+export const LAB_BACKGROUND: Vec3 = [20, 23, 29];
+
 export interface ObjectMotion {
   scale?: Vec3;
   rotate?: Vec3;
@@ -68,9 +71,14 @@ export function poseAt(m: ObjectMotion, t: number): Pose {
 export function writePose(out: Float32Array | Float64Array, m: ObjectMotion, t: number): void {
   const grow = m.pulse ? 1 + m.pulse.amount * Math.sin((2 * Math.PI * t) / m.pulse.period) : 1;
   const glide = m.glide ? Math.sin((2 * Math.PI * t) / m.glide.period) : 0;
-  const scale = m.scale ?? ONE, rotate = m.rotate ?? ZERO, translate = m.translate ?? ZERO;
-  const spin = m.spin ?? ZERO, offset = m.glide?.offset ?? ZERO, orbit = m.orbit ?? ZERO;
-  const worldRotate = m.world?.rotate ?? ZERO, worldTranslate = m.world?.translate ?? ZERO;
+  const scale = m.scale ?? ONE,
+    rotate = m.rotate ?? ZERO,
+    translate = m.translate ?? ZERO;
+  const spin = m.spin ?? ZERO,
+    offset = m.glide?.offset ?? ZERO,
+    orbit = m.orbit ?? ZERO;
+  const worldRotate = m.world?.rotate ?? ZERO,
+    worldTranslate = m.world?.translate ?? ZERO;
   for (let k = 0; k < 3; k++) {
     out[k] = scale[k] * grow;
     out[3 + k] = rotate[k] + spin[k] * t;

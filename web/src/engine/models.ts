@@ -3,9 +3,11 @@
 // models are fetched as bytes and handed to the C++ loaders as they are; gzip is
 // decoded there too.
 
-/** Generated in C++ (docs/design.md, Models), with the tessellation each is shown at
+import { SHAPES, type ShapeName } from './core';
+
+/** The tessellation each shape generated in C++ (docs/design.md, Models) is shown at
  * (0: the shape's own default). */
-export const SHAPES: Record<string, number> = {
+export const SHAPE_TESSELLATION: Record<ShapeName, number> = {
   tetrahedron: 0,
   cube: 0,
   cylinder: 0,
@@ -15,7 +17,10 @@ export const SHAPES: Record<string, number> = {
   teapot: 6, // 6x6 quads per patch: the paper's 2,256 triangles
 };
 
-export const SHAPE_NAMES = Object.keys(SHAPES);
+/** Whether a model's name is one of the generated shapes'. */
+export function isShape(name: string): name is ShapeName {
+  return (SHAPES as readonly string[]).includes(name);
+}
 
 /** One entry of models/index.json. `url` and `texture` are relative to the page. */
 export interface ModelEntry {
@@ -37,7 +42,8 @@ export async function fetchModelIndex(pageBase: string): Promise<ModelEntry[]> {
   const entries: unknown = await response.json().catch(() => []);
   if (!Array.isArray(entries)) return [];
   return entries.filter(
-    (e): e is ModelEntry => e && typeof e.name === 'string' && typeof e.url === 'string' && typeof e.triangles === 'number',
+    (e): e is ModelEntry =>
+      e && typeof e.name === 'string' && typeof e.url === 'string' && typeof e.triangles === 'number',
   );
 }
 

@@ -12,6 +12,7 @@
 // is packed into one RGBA8 number before the C API sees it, and the camera's
 // numbers, because the page's orbit controls take the camera over at once and
 // carry on from it.
+import { firstFew } from './words';
 
 export const SHADINGS = ['wireframe', 'flat', 'gouraud', 'phong', 'textured', 'bump'] as const;
 export type Shading = (typeof SHADINGS)[number];
@@ -30,8 +31,18 @@ export const TEXTURE_WRAPS = ['repeat', 'clamp'] as const;
 export const LIGHT_KINDS = ['directional', 'point'] as const;
 
 export const OPTION_KEYS = [
-  'width', 'height', 'shading', 'raster', 'zbuffer', 'cull', 'camera', 'debug',
-  'texture', 'background', 'material', 'lights',
+  'width',
+  'height',
+  'shading',
+  'raster',
+  'zbuffer',
+  'cull',
+  'camera',
+  'debug',
+  'texture',
+  'background',
+  'material',
+  'lights',
 ] as const;
 export const CAMERA_KEYS = ['eye', 'target', 'up', 'fovY', 'near', 'far', 'projection', 'orthoHeight'] as const;
 export const TEXTURE_KEYS = ['filter', 'wrap'] as const;
@@ -110,13 +121,15 @@ export function checkOptions(o: Options): void {
     vec3('camera.target', c.target);
     if (c.up !== undefined) vec3('camera.up', c.up);
     for (const key of ['fovY', 'near', 'far', 'orthoHeight'] as const) number(`camera.${key}`, c[key]);
-    if (c.fovY !== undefined && !(c.fovY > 0 && c.fovY < 180)) fail('camera.fovY', c.fovY, 'an angle between 0 and 180 degrees');
+    if (c.fovY !== undefined && !(c.fovY > 0 && c.fovY < 180))
+      fail('camera.fovY', c.fovY, 'an angle between 0 and 180 degrees');
     if (c.near !== undefined && !(c.near > 0)) fail('camera.near', c.near, 'a positive number');
     if (c.far !== undefined && !(c.far > 0)) fail('camera.far', c.far, 'a positive number');
     if (c.near !== undefined && c.far !== undefined && !(c.near < c.far)) {
       throw new Error(`camera: near ${c.near} and far ${c.far} are not 0 < near < far`);
     }
-    if (c.orthoHeight !== undefined && !(c.orthoHeight >= 0)) fail('camera.orthoHeight', c.orthoHeight, '0 (fit to fovY) or a positive number');
+    if (c.orthoHeight !== undefined && !(c.orthoHeight >= 0))
+      fail('camera.orthoHeight', c.orthoHeight, '0 (fit to fovY) or a positive number');
     if (c.projection !== undefined) oneOf('camera.projection', c.projection, PROJECTIONS);
   }
   if (o.texture !== undefined) {
@@ -125,7 +138,10 @@ export function checkOptions(o: Options): void {
     if (o.texture.wrap !== undefined) oneOf('texture.wrap', o.texture.wrap, TEXTURE_WRAPS);
   }
   const bg = o.background;
-  if (bg !== undefined && !(Array.isArray(bg) && bg.length === 3 && bg.every((c) => Number.isInteger(c) && c >= 0 && c <= 255))) {
+  if (
+    bg !== undefined &&
+    !(Array.isArray(bg) && bg.length === 3 && bg.every((c) => Number.isInteger(c) && c >= 0 && c <= 255))
+  ) {
     fail('background', bg, '[r, g, b], whole numbers from 0 to 255');
   }
   if (o.material !== undefined) {
@@ -182,7 +198,7 @@ function number(what: string, value: unknown): void {
 /** A value as a message shows it: strings quoted, NaN and Infinity as themselves. */
 function show(value: unknown): string {
   if (typeof value === 'string') return `'${value}'`;
-  if (Array.isArray(value)) return `[${value.slice(0, 8).map(show).join(', ')}${value.length > 8 ? ', …' : ''}]`;
+  if (Array.isArray(value)) return `[${firstFew(value.map(show), 8)}]`;
   if (typeof value === 'object' && value !== null) {
     try {
       return JSON.stringify(value);

@@ -3,20 +3,11 @@
 // worker (requests.ts, render-loop.ts) answers. Every request carries an id and is
 // answered by one `reply`; frames arrive unasked as `frame` messages and go back,
 // once drawn, as `release`.
-import type { MeshInput, Options, StageName, Stats } from './core';
+import { STAGES, type MeshInput, type StageName, type Stats } from './core';
+import type { Options } from './options';
 import type { ModelEntry } from './models';
 import type { LabScene } from './lab-scene';
 import type { LocatedError } from './student-code';
-
-// One set of names for both halves: the core's, and the options'.
-export { STAGES } from './core';
-export { SHADINGS, DEBUG_VIEWS, RASTERS } from './options';
-export type { StageName, MeshInput } from './core';
-export type { Shading, DebugView, CameraOptions } from './options';
-
-/** What window.easel.set() takes: the core's options. */
-export type SetOptions = Options;
-export type FrameStats = Stats;
 
 export interface Bounds {
   min: number[];
@@ -54,9 +45,29 @@ export interface FrameMessage {
   offset: number; // shared path: byte offset of the colour buffer
   pixels: Uint8ClampedArray | null; // transfer path: the frame's pixels, transferred
   ms: Float64Array; // milliseconds per stage, in STAGES order
-  frameMs: number; // the whole frame on the render thread
-  stats: FrameStats;
+  setupMs: number; // before the stages: the scene posed, the triangle list assembled, the streams filled
+  clearMs: number; // the colour, depth and overdraw buffers cleared
+  handoffMs: number; // after the stages: the frame ended, its figures read, its pixels lent or copied to the page
+  frameMs: number; // the whole frame on the render thread: the sum of the four above
+  stats: Stats;
   student: number; // bit i set: stage STAGES[i] ran student code in this frame
+}
+
+/**
+ * The rows of a frame's profile, in the order they happen: the render thread's
+ * setup, clear, five stages and hand-off, which sum to its frame time, and the
+ * page's presenting.
+ */
+export const PROFILE_ROWS = ['setup', 'clear', ...STAGES, 'hand-off', 'present'] as const;
+
+/** A frame's milliseconds in each of PROFILE_ROWS, into `out` (no allocation: the profiler and the benchmark call it every frame). */
+export function profileOf(frame: FrameMessage, presentMs: number, out: Float64Array): Float64Array {
+  out[0] = frame.setupMs;
+  out[1] = frame.clearMs;
+  out.set(frame.ms, 2);
+  out[2 + STAGES.length] = frame.handoffMs;
+  out[3 + STAGES.length] = presentMs;
+  return out;
 }
 
 // ---- main -> worker ---------------------------------------------------------
@@ -74,7 +85,7 @@ export type WorkerCall =
   | { method: 'loadMesh'; args: [mesh: MeshInput] }
   // A lab's scene (lab-scene.ts): its shape shown by several objects, posed before every frame.
   | { method: 'loadScene'; args: [scene: LabScene] }
-  | { method: 'set'; args: [options: SetOptions] }
+  | { method: 'set'; args: [options: Options] }
   | { method: 'overdraw'; args: [] }
   // Student stages (stage-slots.ts): compile and use, back to the reference, the
   // contract check on or off, and one frame each way for the compare view.
@@ -97,7 +108,7 @@ export type ModelSource =
 /** What a render thread started again after a runaway stage takes over (student.ts). */
 export interface RestoreState {
   version: number;
-  options: SetOptions;
+  options: Options;
   model: ModelSource | null;
   continuous: boolean;
   contract: boolean;

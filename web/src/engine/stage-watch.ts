@@ -21,7 +21,9 @@ export class StageWatch {
 
   /** A shared buffer for the watch, or null where memory cannot be shared. */
   static buffer(): SharedArrayBuffer | null {
-    return globalThis.crossOriginIsolated === true && typeof SharedArrayBuffer !== 'undefined' ? new SharedArrayBuffer(WATCH_BYTES) : null;
+    return globalThis.crossOriginIsolated === true && typeof SharedArrayBuffer !== 'undefined'
+      ? new SharedArrayBuffer(WATCH_BYTES)
+      : null;
   }
 
   get shared(): boolean {

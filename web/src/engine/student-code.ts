@@ -23,7 +23,8 @@ export interface LocatedError {
 }
 
 /** `exports`: everything the stage's module exports, the default export among them. */
-export type LoadResult<T> = { ok: true; value: T; modules: StageModules; exports: Record<string, unknown> } | { ok: false; error: LocatedError };
+export type LoadResult<T> =
+  { ok: true; value: T; modules: StageModules; exports: Record<string, unknown> } | { ok: false; error: LocatedError };
 
 export const HELPERS_SPECIFIER = './helpers.js';
 
@@ -92,7 +93,10 @@ export function locateError(error: unknown, modules: StageModules): LocatedError
   const stack = typeof error === 'object' && error !== null ? (error as { stack?: unknown }).stack : undefined;
   if (typeof stack !== 'string') return { message };
   for (const text of stack.split('\n')) {
-    for (const [url, module] of [[modules.stageURL, 'stage'], [modules.helpersURL, 'helpers']] as const) {
+    for (const [url, module] of [
+      [modules.stageURL, 'stage'],
+      [modules.helpersURL, 'helpers'],
+    ] as const) {
       if (!url) continue;
       const at = text.indexOf(`${url}:`);
       if (at < 0) continue;
@@ -133,7 +137,8 @@ function* nodes(node: AnyNode): Generator<AnyNode> {
   yield node;
   for (const value of Object.values(node)) {
     for (const child of Array.isArray(value) ? value : [value]) {
-      if (child && typeof child === 'object' && typeof (child as Node).type === 'string') yield* nodes(child as AnyNode);
+      if (child && typeof child === 'object' && typeof (child as Node).type === 'string')
+        yield* nodes(child as AnyNode);
     }
   }
 }
@@ -142,7 +147,8 @@ function* nodes(node: AnyNode): Generator<AnyNode> {
  * import (whose URL is known only when it runs), or null for no import. */
 function importedBy(node: AnyNode): string | null {
   if (node.type === 'ImportExpression') return 'import()';
-  const declares = node.type === 'ImportDeclaration' || node.type === 'ExportAllDeclaration' || node.type === 'ExportNamedDeclaration';
+  const declares =
+    node.type === 'ImportDeclaration' || node.type === 'ExportAllDeclaration' || node.type === 'ExportNamedDeclaration';
   return declares && node.source ? String(node.source.value) : null;
 }
 
@@ -163,7 +169,11 @@ export function refusedImport(program: Program, kind: ModuleKind): LocatedError 
     if (specifier === null || (kind === 'stage' && specifier === HELPERS_SPECIFIER)) continue;
     const what = specifier === 'import()' ? 'import()' : `importing '${specifier}'`;
     const at = node.loc!.start;
-    return { message: `${what} is blocked by the site's policy: ${MAY_IMPORT[kind]}`, line: at.line, column: at.column + 1 };
+    return {
+      message: `${what} is blocked by the site's policy: ${MAY_IMPORT[kind]}`,
+      line: at.line,
+      column: at.column + 1,
+    };
   }
   return null;
 }
@@ -196,7 +206,11 @@ export type StudentStage = (frame: unknown) => unknown;
  * stage, whose default export must be a function. Each load makes fresh modules,
  * so state a module keeps starts again with each Run.
  */
-export async function loadStage(source: string, helpers: string, loader: ModuleLoader = blobLoader): Promise<LoadResult<StudentStage>> {
+export async function loadStage(
+  source: string,
+  helpers: string,
+  loader: ModuleLoader = blobLoader,
+): Promise<LoadResult<StudentStage>> {
   const refused = refusal(source, 'stage');
   if (refused) return { ok: false, error: refused };
   const usesHelpers = /(['"])\.\/helpers\.js\1/.test(source);

@@ -2,7 +2,7 @@
 // (check-worker.ts). The thread runs one lab's checks at a time and says when
 // each frame ends (a beat) and which check it is on, so that the page can tell
 // a slow check from one that ran away.
-import type { CheckResult } from '../engine/lab-check';
+import type { CheckResult } from './lab-check';
 import type { LocatedError } from '../engine/student-code';
 
 /** The student's code for a lab: the text of each stage it checks, and helpers.js. */

@@ -4,16 +4,19 @@
 // render thread (compiled from text, in its stage slot, checked after it); a
 // check that runs away is the page's to stop (checker.ts): it ends this thread.
 // Like the render thread, it is confined to the site first (confine.ts).
-import { confineToSite } from '../engine/confine';
+import { confineToSite } from '../engine/worker/confine';
 import { EaselCore, type StageName } from '../engine/core';
-import { runChecks, type CheckResult } from '../engine/lab-check';
-import { LabRunner } from '../engine/lab-runner';
+import { runChecks, type CheckResult } from './lab-check';
+import { LabRunner } from './lab-runner';
 import { fetchBytes, fetchModelIndex } from '../engine/models';
 import type { FromCheckThread, ToCheckThread } from './check-protocol';
 import { LAB_CHECKS } from './checks';
 
 confineToSite();
-const scope = self as unknown as { postMessage(m: FromCheckThread, transfer?: Transferable[]): void; onmessage: ((e: MessageEvent<ToCheckThread>) => void) | null };
+const scope = self as unknown as {
+  postMessage(m: FromCheckThread, transfer?: Transferable[]): void;
+  onmessage: ((e: MessageEvent<ToCheckThread>) => void) | null;
+};
 const BEAT: FromCheckThread = { type: 'beat' };
 let runner: LabRunner | null = null;
 let pageBase = ''; // the site, where models/index.json lists the model files
@@ -34,7 +37,10 @@ scope.onmessage = ({ data }) => {
 async function check(m: Extract<ToCheckThread, { type: 'check' }>): Promise<void> {
   const lab = LAB_CHECKS.get(m.lab);
   if (!lab || !runner) {
-    scope.postMessage({ type: 'failed', message: lab ? 'the check thread has no pipeline' : `there is no lab ${m.lab}` });
+    scope.postMessage({
+      type: 'failed',
+      message: lab ? 'the check thread has no pipeline' : `there is no lab ${m.lab}`,
+    });
     return;
   }
   runner.forget();
@@ -66,5 +72,7 @@ async function fetchModels(runner: LabRunner, names: readonly string[]): Promise
 }
 
 function pictures(results: CheckResult[]): Transferable[] {
-  return results.flatMap((r) => (r.picture ? [r.picture.yours.buffer, r.picture.reference.buffer, r.picture.diff.buffer] : [])) as Transferable[];
+  return results.flatMap((r) =>
+    r.picture ? [r.picture.yours.buffer, r.picture.reference.buffer, r.picture.diff.buffer] : [],
+  ) as Transferable[];
 }

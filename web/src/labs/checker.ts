@@ -1,12 +1,12 @@
 // The page's side of the checks: it hands the student's code to the check thread
 // (check-worker.ts) and waits for the results, with the same watchdog the render
-// thread has (engine/watchdog.ts). A check whose frame goes quiet for longer than
+// thread has (engine/page/watchdog.ts). A check whose frame goes quiet for longer than
 // a frame may take, or code whose top level never returns, ran away: the thread
 // is stopped, that check fails saying so, and a new thread goes on with the next.
 // Whatever the code does, check() resolves with one result per check.
 import { STAGES } from '../engine/core';
-import type { CheckResult } from '../engine/lab-check';
-import { RUNAWAY_MS, Watchdog, type WatchInputs } from '../engine/watchdog';
+import type { CheckResult } from './lab-check';
+import { RUNAWAY_MS, Watchdog, type WatchInputs } from '../engine/page/watchdog';
 import type { FromCheckThread, LabCode, ToCheckThread } from './check-protocol';
 import { LAB_CHECKS } from './checks';
 
@@ -50,13 +50,29 @@ export class LabChecker {
       }
       if (outcome.kind === 'load-error') {
         const detail = `your ${outcome.stage} stage did not load: ${outcome.message}`;
-        return checks.map((c) => ({ id: c.id, title: c.title, pass: false, compared: '', failure: 'load', detail, numbers: {} }));
+        return checks.map((c) => ({
+          id: c.id,
+          title: c.title,
+          pass: false,
+          compared: '',
+          failure: 'load',
+          detail,
+          numbers: {},
+        }));
       }
       this.stop();
       // Code that never loads cannot be checked at all; otherwise the next check goes on.
       const failed = outcome.loading ? checks.slice(results.length) : [checks[outcome.check]];
       for (const c of failed) {
-        results.push({ id: c.id, title: c.title, pass: false, compared: '', failure: 'stopped', detail: outcome.why, numbers: { ms: Math.round(outcome.ms) } });
+        results.push({
+          id: c.id,
+          title: c.title,
+          pass: false,
+          compared: '',
+          failure: 'stopped',
+          detail: outcome.why,
+          numbers: { ms: Math.round(outcome.ms) },
+        });
       }
     }
     return results;
@@ -92,8 +108,18 @@ export class LabChecker {
     const mask = stages.reduce((m, s) => m | (1 << STAGES.indexOf(s)), 0);
     const watchdog = new Watchdog();
     const w: WatchInputs = {
-      now: performance.now(), active: 0, sharedStage: -1, sharedMs: 0, continuous: true, changePending: false, held: 0,
-      lastFrameAt: performance.now(), lastFrameStudent: mask, loadSent: -1, setCodeStage: -1, setCodeSent: 0,
+      now: performance.now(),
+      active: 0,
+      sharedStage: -1,
+      sharedMs: 0,
+      continuous: true,
+      changePending: false,
+      held: 0,
+      lastFrameAt: performance.now(),
+      lastFrameStudent: mask,
+      loadSent: -1,
+      setCodeStage: -1,
+      setCodeSent: 0,
     };
     let current = from;
     let loading: string | null = null;
@@ -116,7 +142,13 @@ export class LabChecker {
       worker.onerror = (e) => {
         e.preventDefault();
         const why = `the check thread crashed while your code ran (${e.message || 'no message'}): too much memory?`;
-        finish({ kind: 'stopped', check: current, why, loading: loading !== null, ms: performance.now() - w.lastFrameAt });
+        finish({
+          kind: 'stopped',
+          check: current,
+          why,
+          loading: loading !== null,
+          ms: performance.now() - w.lastFrameAt,
+        });
       };
       worker.onmessage = ({ data }: MessageEvent<FromCheckThread>) => {
         const now = performance.now();
@@ -154,5 +186,7 @@ export class LabChecker {
 
 function locatedText(e: { message: string; line?: number; column?: number; module?: string }): string {
   const file = e.module === 'helpers' ? 'helpers.js' : 'the stage';
-  return e.line !== undefined ? `${e.message} (${file}, line ${e.line}${e.column !== undefined ? `, column ${e.column}` : ''})` : e.message;
+  return e.line !== undefined
+    ? `${e.message} (${file}, line ${e.line}${e.column !== undefined ? `, column ${e.column}` : ''})`
+    : e.message;
 }

@@ -1,7 +1,7 @@
 // Which checks pass, per lab: saved next to the student's code for the lab (the
 // panel saves it under the same lab name, storage.ts), as the last check run left
 // it, and read by the lab index.
-import type { CheckResult } from '../engine/lab-check';
+import type { CheckResult } from './lab-check';
 import type { KeyValueStore } from '../panel/storage';
 
 export interface Progress {
@@ -34,7 +34,12 @@ export function saveProgress(store: KeyValueStore, lab: string, progress: Progre
 export function loadProgress(store: KeyValueStore, lab: string): Progress | null {
   try {
     const p = JSON.parse(store.getItem(progressKey(lab)) ?? 'null');
-    const valid = p && typeof p === 'object' && typeof p.checks === 'object' && Number.isInteger(p.passed) && Number.isInteger(p.total);
+    const valid =
+      p &&
+      typeof p === 'object' &&
+      typeof p.checks === 'object' &&
+      Number.isInteger(p.passed) &&
+      Number.isInteger(p.total);
     return valid ? (p as Progress) : null;
   } catch {
     return null;

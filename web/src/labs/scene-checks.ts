@@ -1,15 +1,21 @@
 // The picture every lab ends on: the lab's own scene, posed at one moment, drawn to
 // the end with the student's stages and with the reference's, at one size.
-import type { Options, StageName } from '../engine/core';
-import { pictureFinding, type Check } from '../engine/lab-check';
-import type { LabRunner, Snapshot } from '../engine/lab-runner';
-import { buildScene, poseScene, type LabScene } from '../engine/lab-scene';
+import type { Options } from '../engine/options';
+import type { StageName } from '../engine/core';
+import { pictureFinding, type Check } from './lab-check';
+import type { LabRunner, Snapshot } from './lab-runner';
+import { LAB_BACKGROUND, buildScene, poseScene, type LabScene } from '../engine/lab-scene';
 
 /** The size, background and view every picture check draws with, before the lab's options. */
-export const PICTURE: Options = { width: 240, height: 150, background: [20, 23, 29], debug: 'none' };
+export const PICTURE: Options = { width: 240, height: 150, background: LAB_BACKGROUND, debug: 'none' };
 
 /** The lab's scene at time t under `options`, drawn with the student's stages and with the reference's. */
-export function drawScene(runner: LabRunner, scene: LabScene, t: number, options: Options): { yours: Snapshot; reference: Snapshot } {
+export function drawScene(
+  runner: LabRunner,
+  scene: LabScene,
+  t: number,
+  options: Options,
+): { yours: Snapshot; reference: Snapshot } {
   runner.set({ ...PICTURE, ...options });
   buildScene(runner.core, scene);
   poseScene(runner.core, scene, t);
@@ -32,7 +38,9 @@ export interface PictureCheck {
 
 /** The picture check: at most `allowed` pixels differ, and the report shows where. */
 export function pictureCheck(c: PictureCheck): Check {
-  const compared = c.compared ?? `the picture of the lab's scene at t = ${c.t} s, drawn to the end after your ${c.stage} stage, against the reference's`;
+  const compared =
+    c.compared ??
+    `the picture of the lab's scene at t = ${c.t} s, drawn to the end after your ${c.stage} stage, against the reference's`;
   return {
     id: c.id,
     title: c.title,

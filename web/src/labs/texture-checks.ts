@@ -4,10 +4,10 @@
 // and the reference in floats round a blend of texels differently in the last
 // level, and pick the other texel where a sample falls within a float's step of
 // a texel's edge, never more.
-import { seeded, type Finding, type Picture } from '../engine/lab-check';
-import type { Edit, LabRunner } from '../engine/lab-runner';
-import { IDENTITY, setPose } from '../engine/lab-scene';
-import type { SetOptions } from '../engine/protocol';
+import { seeded } from './seeded.js';
+import type { Edit, LabRunner } from './lab-runner';
+import { LAB_BACKGROUND, IDENTITY, setPose } from '../engine/lab-scene';
+import type { Options } from '../engine/options';
 
 export type Point = [number, number, number];
 
@@ -18,14 +18,14 @@ export interface ViewMesh {
   uvs: number[][];
   width: number;
   height: number;
-  camera?: SetOptions['camera'];
+  camera?: Options['camera'];
 }
 
 export const VIEW_CAMERA = { eye: [0, 0, 0], target: [0, 0, -1], up: [0, 1, 0], fovY: 60, near: 0.1, far: 100 };
 /** Light that leaves the texel as it is: the view stage lights every vertex 1. */
-export const UNLIT: SetOptions = { material: { ambient: 1, diffuse: 0, specular: 0 } };
+export const UNLIT: Options = { material: { ambient: 1, diffuse: 0, specular: 0 } };
 /** The scene's own material and lights (scene.cpp), for checks after one that changed them. */
-export const LIT: SetOptions = {
+export const LIT: Options = {
   material: { albedo: [0.8, 0.8, 0.8], ambient: 0.12, diffuse: 0.85, specular: 0.35, shininess: 32 },
   lights: [
     { kind: 'directional', direction: [-0.4, 0.7, 0.6], color: [0.9, 0.88, 0.82] },
@@ -33,16 +33,22 @@ export const LIT: SetOptions = {
   ],
 };
 /** The page's background; no texel of uTexture has its blue (theirs is 0). */
-export const BACKGROUND: [number, number, number] = [20, 23, 29];
 
 /** Loads a mesh where it is given and sets its target and camera. */
-export function loadViewMesh(runner: LabRunner, mesh: ViewMesh, options: SetOptions): void {
+export function loadViewMesh(runner: LabRunner, mesh: ViewMesh, options: Options): void {
   const flat = (a: number[][]) => new Float32Array(a.flat());
   runner.core.loadMesh({ positions: flat(mesh.points), indices: new Uint32Array(mesh.indices), uvs: flat(mesh.uvs) });
   setPose(runner.core, 0, IDENTITY); // loading centred the mesh: put it back where it was given
   runner.set({
-    width: mesh.width, height: mesh.height, cull: false, zbuffer: true, debug: 'none', raster: 'halfspace', background: BACKGROUND,
-    camera: { ...VIEW_CAMERA, ...mesh.camera }, ...options,
+    width: mesh.width,
+    height: mesh.height,
+    cull: false,
+    zbuffer: true,
+    debug: 'none',
+    raster: 'halfspace',
+    background: LAB_BACKGROUND,
+    camera: { ...VIEW_CAMERA, ...mesh.camera },
+    ...options,
   });
 }
 
@@ -55,7 +61,11 @@ export function quad(corners: Point[], uvs: number[][], width = 120, height = 90
 export function seededTexture(runner: LabRunner, seed: number, n: number, m = n): void {
   const random = seeded(seed);
   const rgba = new Uint8Array(4 * n * m);
-  for (let k = 0; k < n * m; k++) rgba.set([40 + Math.floor(random() * 216), 40 + Math.floor(random() * 216), 40 + Math.floor(random() * 216), 255], 4 * k);
+  for (let k = 0; k < n * m; k++)
+    rgba.set(
+      [40 + Math.floor(random() * 216), 40 + Math.floor(random() * 216), 40 + Math.floor(random() * 216), 255],
+      4 * k,
+    );
   runner.core.setTexture(rgba, n, m);
 }
 
@@ -68,45 +78,16 @@ export function uTexture(runner: LabRunner): void {
 
 /** Whether pixel p shows the background. */
 export function isBackground(rgba: Uint8ClampedArray, p: number): boolean {
-  return rgba[4 * p] === BACKGROUND[0] && rgba[4 * p + 1] === BACKGROUND[1] && rgba[4 * p + 2] === BACKGROUND[2];
+  return (
+    rgba[4 * p] === LAB_BACKGROUND[0] && rgba[4 * p + 1] === LAB_BACKGROUND[1] && rgba[4 * p + 2] === LAB_BACKGROUND[2]
+  );
 }
 
 /** The texel number per pixel of a uTexture picture, -1 on the background. */
 export function texelNumbers(rgba: Uint8ClampedArray): Int32Array {
-  return Int32Array.from({ length: rgba.length / 4 }, (_, p) => (isBackground(rgba, p) ? -1 : rgba[4 * p] + 256 * rgba[4 * p + 1]));
-}
-
-/** A comparison's picture: the pixels `differs` picks in red on the dimmed reference, the others as they are. */
-export function picture(width: number, height: number, yours: Uint8ClampedArray, reference: Uint8ClampedArray, differs: (p: number) => boolean): Picture {
-  const diff = new Uint8ClampedArray(reference.length);
-  let differing = 0;
-  for (let p = 0, i = 0; p < width * height; p++, i += 4) {
-    if (differs(p)) {
-      differing++;
-      diff.set([255, 0, 0], i);
-    } else diff.set([(reference[i] * 77) >> 8, (reference[i + 1] * 77) >> 8, (reference[i + 2] * 77) >> 8], i);
-    diff[i + 3] = 255;
-  }
-  return { width, height, yours, reference, diff, differing };
-}
-
-/** Whether pixel p of two pictures differs by more than `levels` in some channel. */
-function beyond(yours: Uint8ClampedArray, reference: Uint8ClampedArray, levels: number): (p: number) => boolean {
-  return (p) => Math.max(Math.abs(yours[4 * p] - reference[4 * p]), Math.abs(yours[4 * p + 1] - reference[4 * p + 1]), Math.abs(yours[4 * p + 2] - reference[4 * p + 2])) > levels;
-}
-
-/**
- * Two RGBA8 pictures: pass when at most `allowed` pixels differ by more than
- * `levels` of 255 in some channel.
- */
-export function closePicturesFinding(compared: string, width: number, height: number, yours: Uint8ClampedArray, reference: Uint8ClampedArray, levels: number, allowed: number): Finding {
-  const pic = picture(width, height, yours, reference, beyond(yours, reference, levels));
-  const n = width * height, differing = pic.differing;
-  const detail =
-    differing === 0
-      ? `all ${n} pixels agree within ${levels} levels of 255`
-      : `${differing} of ${n} pixels differ by more than ${levels} levels of 255 (allowed ${allowed}): red in the difference picture`;
-  return { pass: differing <= allowed, compared, detail, numbers: { differing, allowed, levels, pixels: n }, picture: pic };
+  return Int32Array.from({ length: rgba.length / 4 }, (_, p) =>
+    isBackground(rgba, p) ? -1 : rgba[4 * p] + 256 * rgba[4 * p + 1],
+  );
 }
 
 /** The student's picture and the reference's, after the raster stage. */

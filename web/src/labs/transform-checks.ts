@@ -4,8 +4,11 @@
 // the origin lands on the translation, and corner k minus the origin is column k.
 // Each check poses a few probes with seeded transforms, runs the stage and the
 // reference on them, and compares every vertex; a failure shows both matrices.
-import type { Options, StageName } from '../engine/core';
-import { between, compareNumbers, numbersFinding, seeded, show, type Check, type Finding } from '../engine/lab-check';
+import { STAGES, type StageName } from '../engine/core';
+import type { Options } from '../engine/options';
+import { between, compareNumbers, numbersFinding, show, type Check, type Finding } from './lab-check';
+import { seeded } from './seeded.js';
+import type { LabRunner } from './lab-runner';
 import { buildScene, pose, poseScene, setPose, type LabScene, type Pose, type Vec3 } from '../engine/lab-scene';
 
 const PROBE = {
@@ -39,8 +42,8 @@ export interface ProbeCheck {
   poses: () => Pose[];
   /** What the pose shows of itself in a message: "scale (1.5, -0.3, 2)". */
   describe: (p: Pose) => string;
-  /** The stream compared: positions (the default) or normals. */
-  stream?: 'positions' | 'normals';
+  /** The stream compared: positions (the default), normals or tangents. */
+  stream?: VertexStream;
   /** Options for the frames (wireframe, the default, carries no normals). */
   options?: Options;
 }
@@ -56,23 +59,70 @@ export function probeCheck(c: ProbeCheck): Check {
       runner.set({ shading: 'wireframe', ...c.options });
       runner.core.loadMesh({ positions: PROBE.positions, indices: PROBE.indices });
       for (let i = 1; i < poses.length; i++) runner.core.addObject();
-      poses.forEach((p, i) => setPose(runner.core, i, p));
-      const yours = runner.run(true, c.stage)[stream];
-      const reference = runner.run(false, c.stage)[stream];
-      const what = stream === 'positions' ? 'corners' : 'vertex normals';
+      poses.forEach((p, i) => {
+        setPose(runner.core, i, p);
+      });
+      const yours = streamAfter(runner, true, c.stage, stream);
+      const reference = streamAfter(runner, false, c.stage, stream);
+      const what = stream === 'positions' ? 'corners' : `vertex ${stream}`;
       const compared = `the ${what} of ${poses.length} probe tetrahedra after your ${c.stage} stage against the reference's, for ${c.varies}`;
       const m = compareNumbers(yours, reference, TOLERANCE);
-      const finding = numbersFinding(compared, m, TOLERANCE, (i) => `${vertexName(i)} (${c.describe(poses[Math.floor(i / 12)])})`, [yours.length, reference.length]);
+      const finding = numbersFinding(
+        compared,
+        m,
+        TOLERANCE,
+        (i) => `${vertexName(i)} (${c.describe(poses[Math.floor(i / 12)])})`,
+        [yours.length, reference.length],
+      );
       if (finding.pass || m.index < 0 || stream !== 'positions') return finding;
       const object = Math.floor(m.index / 12);
-      const matrices = `the corners show your transform ${matrixText(yours, object)}, the reference's ${matrixText(reference, object)}`;
+      const handed = cornersHanded(runner, c.stage, poses.length);
+      const matrices = untouched(yours, handed, object)
+        ? `your stage left probe ${object}'s corners where they were handed to it, so it applied no transform; the reference's is ${matrixText(reference, object)}`
+        : `the corners show your transform ${matrixText(yours, object)}, the reference's ${matrixText(reference, object)}`;
       return { ...finding, detail: `${finding.detail}; ${matrices}` };
     },
   };
 }
 
-/** Poses the lab's own scene at fixed times and compares every vertex of every frame. */
-export function sceneCheck(c: { id: string; title: string; stage: StageName; scene: LabScene; times: number[]; options?: Options }): Check {
+/** The probes' corners as the stage was handed them: their own for the object stage, else the reference's after the stage before. */
+function cornersHanded(runner: LabRunner, stage: StageName, probes: number): Float32Array {
+  const before = STAGES.indexOf(stage) - 1;
+  if (before < 0) return Float32Array.from({ length: 12 * probes }, (_, k) => PROBE.positions[k % 12]);
+  return streamAfter(runner, false, STAGES[before], 'positions');
+}
+
+/** Whether a probe's corners came out of the stage as they went in. */
+function untouched(out: Float32Array, handed: Float32Array, object: number): boolean {
+  for (let k = 12 * object; k < 12 * object + 12; k++) if (out[k] !== handed[k]) return false;
+  return true;
+}
+
+/** A vertex stream a scene check compares: where the vertices are, or the directions they carry. */
+export type VertexStream = 'positions' | 'normals' | 'tangents';
+
+/** Vertex stream `stream` as the stage left it: a copy. */
+function streamAfter(runner: LabRunner, student: boolean, stage: StageName, stream: VertexStream): Float32Array {
+  let out = new Float32Array(0);
+  runner.run(student, stage, { after: stage, edit: (f) => (out = f[stream].slice()) });
+  return out;
+}
+
+/**
+ * Poses the lab's own scene at fixed times and compares every vertex of every
+ * frame: its position, or (`streams`) the directions it carries, which only the
+ * shaded modes have (normals) and bump mapping (tangents).
+ */
+export function sceneCheck(c: {
+  id: string;
+  title: string;
+  stage: StageName;
+  scene: LabScene;
+  times: number[];
+  options?: Options;
+  streams?: VertexStream[];
+}): Check {
+  const streams = c.streams ?? ['positions'];
   return {
     id: c.id,
     title: c.title,
@@ -80,14 +130,22 @@ export function sceneCheck(c: { id: string; title: string; stage: StageName; sce
       runner.set({ shading: 'wireframe', ...c.options });
       buildScene(runner.core, c.scene);
       let last: Finding | null = null;
+      const what =
+        streams.length === 1 && streams[0] === 'positions'
+          ? 'every vertex'
+          : `the ${streams.join(' and ')} of every vertex`;
+      const compared = `${what} of the lab's ${c.scene.objects.length} ${plural(c.scene.shape)} after your ${c.stage} stage, at ${c.times.length} moments of the animation`;
       for (const t of c.times) {
         poseScene(runner.core, c.scene, t);
-        const yours = runner.run(true, c.stage).positions;
-        const reference = runner.run(false, c.stage).positions;
-        const compared = `every vertex of the lab's ${c.scene.objects.length} ${plural(c.scene.shape)} after your ${c.stage} stage, at ${c.times.length} moments of the animation`;
-        const m = compareNumbers(yours, reference, TOLERANCE);
-        last = numbersFinding(compared, m, TOLERANCE, (i) => `at t = ${t} s, ${vertexName(i)}`, [yours.length, reference.length]);
-        if (!last.pass) return last;
+        for (const stream of streams) {
+          const yours = streamAfter(runner, true, c.stage, stream);
+          const reference = streamAfter(runner, false, c.stage, stream);
+          const m = compareNumbers(yours, reference, TOLERANCE);
+          const name = (i: number) =>
+            `at t = ${t} s, ${stream === 'positions' ? '' : `the ${stream} of `}${vertexName(i)}`;
+          last = numbersFinding(compared, m, TOLERANCE, name, [yours.length, reference.length]);
+          if (!last.pass) return last;
+        }
       }
       return last!;
     },

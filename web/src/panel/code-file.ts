@@ -26,7 +26,7 @@ export function writeCodeFile(lab: string, code: CodeByTab, now = new Date()): s
   const stages: CodeByTab = {};
   for (const tab of TABS) if (typeof code[tab] === 'string') stages[tab] = code[tab];
   const file: CodeFile = { format: CODE_FORMAT, version: CODE_VERSION, lab, savedAt: now.toISOString(), stages };
-  return JSON.stringify(file, null, 2) + '\n';
+  return `${JSON.stringify(file, null, 2)}\n`;
 }
 
 export function codeFileName(lab: string, now = new Date()): string {
@@ -61,13 +61,17 @@ export function readCodeFile(text: string, lab: string): ReadResult {
   }
   if (data.version !== CODE_VERSION) {
     if (typeof data.version === 'number' && data.version > CODE_VERSION) {
-      result.notes.push(`The file is version ${data.version}, newer than this page reads (${CODE_VERSION}); read what matched version ${CODE_VERSION}`);
+      result.notes.push(
+        `The file is version ${data.version}, newer than this page reads (${CODE_VERSION}); read what matched version ${CODE_VERSION}`,
+      );
     } else {
       return refuse(`version is ${describe(data.version)}, expected ${CODE_VERSION}`);
     }
   }
-  if (typeof data.lab !== 'string') result.notes.push(`lab is ${describe(data.lab)}, not text; read it as this lab (${lab})`);
-  else if (data.lab !== lab) result.notes.push(`The file was saved from lab "${data.lab}"; its code goes into this lab ("${lab}")`);
+  if (typeof data.lab !== 'string')
+    result.notes.push(`lab is ${describe(data.lab)}, not text; read it as this lab (${lab})`);
+  else if (data.lab !== lab)
+    result.notes.push(`The file was saved from lab "${data.lab}"; its code goes into this lab ("${lab}")`);
   if (data.savedAt !== undefined && (typeof data.savedAt !== 'string' || Number.isNaN(Date.parse(data.savedAt)))) {
     result.notes.push(`savedAt is ${describe(data.savedAt)}, not a date; ignored`);
   }
@@ -82,7 +86,9 @@ export function readCodeFile(text: string, lab: string): ReadResult {
     if (typeof value !== 'string') {
       result.problems.push(`stages.${tab} is not text (it is ${describe(value)}); kept your current ${tab} code`);
     } else if (value.length > MAX_SOURCE_CHARS) {
-      result.problems.push(`stages.${tab} is ${value.length.toLocaleString('en-US')} characters, more than the ${MAX_SOURCE_CHARS.toLocaleString('en-US')} a stage may have; kept your current ${tab} code`);
+      result.problems.push(
+        `stages.${tab} is ${value.length.toLocaleString('en-US')} characters, more than the ${MAX_SOURCE_CHARS.toLocaleString('en-US')} a stage may have; kept your current ${tab} code`,
+      );
     } else {
       result.code[tab] = value;
     }
@@ -94,9 +100,13 @@ export function readCodeFile(text: string, lab: string): ReadResult {
 export function importSummary(result: ReadResult, fileName: string): string {
   const read = TABS.filter((t) => result.code[t] !== undefined);
   const parts: string[] = [];
-  parts.push(read.length ? `Imported ${read.join(', ')} from ${fileName}; press Run to use it.` : `Nothing imported from ${fileName}.`);
-  for (const p of result.problems) parts.push(p + '.');
-  for (const n of result.notes) parts.push(n + '.');
+  parts.push(
+    read.length
+      ? `Imported ${read.join(', ')} from ${fileName}; press Run to use it.`
+      : `Nothing imported from ${fileName}.`,
+  );
+  for (const p of result.problems) parts.push(`${p}.`);
+  for (const n of result.notes) parts.push(`${n}.`);
   return parts.join(' ');
 }
 
@@ -108,7 +118,7 @@ function describe(v: unknown): string {
   if (v === undefined) return 'missing';
   if (v === null) return 'null';
   if (Array.isArray(v)) return 'a list';
-  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? v.slice(0, 40) + '…' : v);
+  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}…` : v);
   if (typeof v === 'object') return 'an object';
   return typeof v === 'number' ? `the number ${v}` : String(v);
 }

@@ -1,7 +1,7 @@
 // The compare view: the student's picture, the reference's and the heat map of the
 // pixels that differ, side by side, with the count.
 import { formatCount, h } from '../ui/dom';
-import type { ComparePictures } from './host';
+import type { ComparePictures } from '../engine/stage-host';
 
 export function differingText(p: Pick<ComparePictures, 'differing' | 'width' | 'height'>): string {
   if (p.differing === 0) return 'identical: 0 pixels differ';
@@ -18,10 +18,19 @@ export class CompareView {
   constructor() {
     const figure = (label: string, id: string) => {
       const canvas = h('canvas', { id, width: 1, height: 1 });
-      const element = h('figure', { tabindex: 0, role: 'button', 'aria-label': `${label}: enlarge or shrink` }, canvas, h('figcaption', {}, label));
+      const element = h(
+        'figure',
+        { tabindex: 0, role: 'button', 'aria-label': `${label}: enlarge or shrink` },
+        canvas,
+        h('figcaption', {}, label),
+      );
       return { canvas, element };
     };
-    const parts = [figure('Yours', 'compare-student'), figure('Reference', 'compare-reference'), figure('Differences', 'compare-heat')];
+    const parts = [
+      figure('Yours', 'compare-student'),
+      figure('Reference', 'compare-reference'),
+      figure('Differences', 'compare-heat'),
+    ];
     this.canvases = parts.map((p) => p.canvas);
     // A click shows one picture across the panel, pixel for pixel where it fits;
     // another click shows the three again.
@@ -33,7 +42,10 @@ export class CompareView {
         pictures.classList.toggle('zoomed', zoom);
       };
       element.addEventListener('click', toggle);
-      element.addEventListener('keydown', (e) => (e.key === 'Enter' || e.key === ' ') && (e.preventDefault(), toggle()));
+      element.addEventListener(
+        'keydown',
+        (e) => (e.key === 'Enter' || e.key === ' ') && (e.preventDefault(), toggle()),
+      );
     }
     this.count = h('span', { class: 'compare-count', id: 'compare-count' }, '');
     const close = h('button', { type: 'button', class: 'icon-button', 'aria-label': 'Close the comparison' }, '×');

@@ -8,14 +8,34 @@ import { javascript } from '@codemirror/lang-javascript';
 import { bracketMatching, indentOnInput, indentUnit } from '@codemirror/language';
 import { lintKeymap, setDiagnostics, type Diagnostic } from '@codemirror/lint';
 import { highlightSelectionMatches, searchKeymap } from '@codemirror/search';
-import { EditorState, Prec, RangeSet, StateEffect, StateField, type Extension, type Text, type TransactionSpec } from '@codemirror/state';
 import {
-  Decoration, EditorView, GutterMarker, drawSelection, dropCursor, gutterLineClass, highlightActiveLine,
-  highlightActiveLineGutter, highlightSpecialChars, keymap, lineNumbers, rectangularSelection, type DecorationSet,
+  EditorState,
+  Prec,
+  RangeSet,
+  StateEffect,
+  StateField,
+  type Extension,
+  type Text,
+  type TransactionSpec,
+} from '@codemirror/state';
+import {
+  Decoration,
+  EditorView,
+  GutterMarker,
+  drawSelection,
+  dropCursor,
+  gutterLineClass,
+  highlightActiveLine,
+  highlightActiveLineGutter,
+  highlightSpecialChars,
+  keymap,
+  lineNumbers,
+  rectangularSelection,
+  type DecorationSet,
 } from '@codemirror/view';
 import { frameAssist } from './frame-completion';
 import { hangingIndent } from './hanging-indent';
-import type { CodeError } from './host';
+import type { LocatedError } from '../engine/student-code';
 import { darkTheme } from './theme';
 
 // CodeMirror's basic setup without code folding: a narrow panel keeps the room
@@ -35,7 +55,15 @@ const setup: Extension = [
   rectangularSelection(),
   highlightActiveLine(),
   highlightSelectionMatches(),
-  keymap.of([...closeBracketsKeymap, ...defaultKeymap, ...searchKeymap, ...historyKeymap, ...completionKeymap, ...lintKeymap, indentWithTab]),
+  keymap.of([
+    ...closeBracketsKeymap,
+    ...defaultKeymap,
+    ...searchKeymap,
+    ...historyKeymap,
+    ...completionKeymap,
+    ...lintKeymap,
+    indentWithTab,
+  ]),
 ];
 
 // The line of the latest error, tinted, with its number in red; it moves with
@@ -65,7 +93,10 @@ const errorLine = StateField.define<DecorationSet>({
     lines = lines.map(tr.changes);
     for (const e of tr.effects) {
       if (!e.is(setErrorLine)) continue;
-      lines = e.value === null ? Decoration.none : Decoration.set([Decoration.line({ class: 'cm-error-line' }).range(e.value)]);
+      lines =
+        e.value === null
+          ? Decoration.none
+          : Decoration.set([Decoration.line({ class: 'cm-error-line' }).range(e.value)]);
     }
     return lines;
   },
@@ -106,7 +137,7 @@ export function offsetOf(doc: Text, line: number, column = 1): number {
 }
 
 /** The transaction that shows `error` (or clears every mark, for null). */
-export function markError(state: EditorState, error: CodeError | null): TransactionSpec {
+export function markError(state: EditorState, error: LocatedError | null): TransactionSpec {
   if (!error || error.line === undefined) {
     return { effects: [...effectsOf(setDiagnostics(state, [])), setErrorLine.of(null)] };
   }
@@ -119,7 +150,12 @@ export function markError(state: EditorState, error: CodeError | null): Transact
     while (to < line.to && /[\w$]/.test(doc.sliceString(to, to + 1))) to++;
     if (to === from) to = Math.min(from + 1, line.to);
   }
-  const diagnostic: Diagnostic = { from: error.column === undefined ? line.from : from, to, severity: 'error', message: error.message };
+  const diagnostic: Diagnostic = {
+    from: error.column === undefined ? line.from : from,
+    to,
+    severity: 'error',
+    message: error.message,
+  };
   const spec = setDiagnostics(state, [diagnostic]);
   return { effects: [...effectsOf(spec), setErrorLine.of(line.from)] };
 }

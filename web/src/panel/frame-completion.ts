@@ -6,7 +6,17 @@ import { hoverTooltip } from '@codemirror/view';
 import { javascriptLanguage } from '@codemirror/lang-javascript';
 import { syntaxTree } from '@codemirror/language';
 import declarations from './frame.d.ts?raw';
-import { findMember, frameNames, memberAccessBefore, membersOf, parseDeclarations, resolveChain, wordAt, type DocMember, type DocTable } from './frame-docs';
+import {
+  findMember,
+  frameNames,
+  memberAccessBefore,
+  membersOf,
+  parseDeclarations,
+  resolveChain,
+  wordAt,
+  type DocMember,
+  type DocTable,
+} from './frame-docs';
 
 export const frameDocs: DocTable = parseDeclarations(declarations);
 

@@ -16,7 +16,9 @@ const cache = new Map<number, Decoration>();
 function decoration(columns: number): Decoration {
   let d = cache.get(columns);
   if (!d) {
-    d = Decoration.line({ attributes: { style: `padding-left: calc(${columns}ch + 6px); text-indent: -${columns}ch` } });
+    d = Decoration.line({
+      attributes: { style: `padding-left: calc(${columns}ch + 6px); text-indent: -${columns}ch` },
+    });
     cache.set(columns, d);
   }
   return d;

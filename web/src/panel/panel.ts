@@ -14,9 +14,19 @@ import { importSummary, readCodeFile, type CodeByTab } from './code-file';
 import { CompareView } from './compare';
 import { createState, goTo, markError, replaceAll } from './editor';
 import { downloadCode, readPicked } from './file-transfer';
-import { SWAPPABLE, type HostEvent, type ModuleCodeError, type StageHost, type StageResult, type SwappableStage } from './host';
+import type { HostEvent, StageHost, StageResult } from '../engine/stage-host';
+import { STAGES, type StageName } from '../engine/core';
+import type { LocatedError } from '../engine/student-code';
 import { StageProfiler } from './profiler';
-import { errorText, helpersStatusText, initialStatus, runawayText, stageStatusText, type ShownError, type TabStatus } from './status';
+import {
+  errorText,
+  helpersStatusText,
+  initialStatus,
+  runawayText,
+  stageStatusText,
+  type ShownError,
+  type TabStatus,
+} from './status';
 import { AutoSaver, loadCode, type KeyValueStore } from './storage';
 import { checkSource } from './syntax';
 import { TABS, isStage, type TabName } from './tabs';
@@ -43,8 +53,8 @@ export interface PanelHandle {
   /** What Run does for the tab: check, send, and report. */
   run(tab: TabName): Promise<StageResult>;
   /** setText, then run: the automation's setCode. */
-  setCode(stage: SwappableStage, source: string): Promise<StageResult>;
-  useReference(stage: SwappableStage): void;
+  setCode(stage: StageName, source: string): Promise<StageResult>;
+  useReference(stage: StageName): void;
   /** Every stage back to the reference. */
   stop(): void;
   show(tab: TabName): void;
@@ -68,7 +78,7 @@ class CodePanel implements PanelHandle {
   private readonly saver: AutoSaver;
   private readonly states = new Map<TabName, EditorState>();
   private readonly status = new Map<TabName, TabStatus>();
-  private readonly runs = new Map<SwappableStage, number>(); // the latest Run of each stage
+  private readonly runs = new Map<StageName, number>(); // the latest Run of each stage
   private readonly view: EditorView;
   private current: TabName;
 
@@ -87,7 +97,11 @@ class CodePanel implements PanelHandle {
   private readonly profiler = new StageProfiler();
   private readonly cleanup: (() => void)[] = [];
 
-  constructor(container: HTMLElement, private readonly host: StageHost, opts: PanelOptions) {
+  constructor(
+    container: HTMLElement,
+    private readonly host: StageHost,
+    opts: PanelOptions,
+  ) {
     this.lab = opts.lab ?? 'demo';
     this.starters = opts.starters;
     const store = opts.storage ?? window.localStorage;
@@ -96,7 +110,13 @@ class CodePanel implements PanelHandle {
 
     for (const tab of TABS) {
       const saved = loadCode(store, this.lab, tab);
-      this.states.set(tab, createState(saved ?? this.starters[tab], { change: (s) => this.changed(tab, s), run: () => void this.run(this.current) }));
+      this.states.set(
+        tab,
+        createState(saved ?? this.starters[tab], {
+          change: (s) => this.changed(tab, s),
+          run: () => void this.run(this.current),
+        }),
+      );
       this.status.set(tab, initialStatus(saved !== null));
     }
     this.current = opts.tab ?? 'raster';
@@ -104,37 +124,73 @@ class CodePanel implements PanelHandle {
     // ---- tabs and toolbar ----
     const tablist = h('div', { class: 'code-tabs', role: 'tablist', 'aria-label': 'Stages' });
     for (const tab of TABS) {
-      const button = h('button', { type: 'button', role: 'tab', class: 'code-tab', id: `code-tab-${tab}`, 'data-tab': tab },
-        h('span', { class: 'dot', 'aria-hidden': 'true' }), tab === 'helpers' ? 'helpers.js' : tab);
+      const button = h(
+        'button',
+        { type: 'button', role: 'tab', class: 'code-tab', id: `code-tab-${tab}`, 'data-tab': tab },
+        h('span', { class: 'dot', 'aria-hidden': 'true' }),
+        tab === 'helpers' ? 'helpers.js' : tab,
+      );
       button.addEventListener('click', () => this.show(tab));
       button.addEventListener('keydown', (e) => this.tabKey(e, tab));
       this.tabButtons.set(tab, button);
       tablist.append(button);
     }
-    const run = h('button', { type: 'button', class: 'code-button primary', id: 'code-run', title: `Run (${isMac ? '⌘' : 'Ctrl'}+Enter)` },
-      'Run', h('kbd', {}, isMac ? '⌘↵' : 'Ctrl ↵'));
+    const run = h(
+      'button',
+      { type: 'button', class: 'code-button primary', id: 'code-run', title: `Run (${isMac ? '⌘' : 'Ctrl'}+Enter)` },
+      'Run',
+      h('kbd', {}, isMac ? '⌘↵' : 'Ctrl ↵'),
+    );
     run.addEventListener('click', () => void this.run(this.current));
-    const stop = h('button', { type: 'button', class: 'code-button', id: 'code-stop', title: 'Every stage back to the reference' }, 'Stop');
+    const stop = h(
+      'button',
+      { type: 'button', class: 'code-button', id: 'code-stop', title: 'Every stage back to the reference' },
+      'Stop',
+    );
     stop.addEventListener('click', () => this.stop());
     const reset = h('button', { type: 'button', class: 'code-button', id: 'code-reset' }, 'Reset to starter');
     reset.addEventListener('click', () => this.resetToStarter(this.current));
     this.mineRadio = h('input', { type: 'radio', name: 'code-mode', id: 'code-mode-mine', value: 'mine' });
-    this.referenceRadio = h('input', { type: 'radio', name: 'code-mode', id: 'code-mode-reference', value: 'reference' });
+    this.referenceRadio = h('input', {
+      type: 'radio',
+      name: 'code-mode',
+      id: 'code-mode-reference',
+      value: 'reference',
+    });
     this.mineRadio.addEventListener('change', () => this.mineRadio.checked && void this.run(this.current));
-    this.referenceRadio.addEventListener('change', () => this.referenceRadio.checked && this.useReference(this.current as SwappableStage));
-    this.switcher = h('div', { class: 'code-switch', role: 'radiogroup', 'aria-label': 'Which code this stage runs' },
-      this.mineRadio, h('label', { for: 'code-mode-mine' }, 'mine'),
-      this.referenceRadio, h('label', { for: 'code-mode-reference' }, 'reference'));
+    this.referenceRadio.addEventListener(
+      'change',
+      () => this.referenceRadio.checked && this.useReference(this.current as StageName),
+    );
+    this.switcher = h(
+      'div',
+      { class: 'code-switch', role: 'radiogroup', 'aria-label': 'Which code this stage runs' },
+      this.mineRadio,
+      h('label', { for: 'code-mode-mine' }, 'mine'),
+      this.referenceRadio,
+      h('label', { for: 'code-mode-reference' }, 'reference'),
+    );
 
     // ---- status, banner, editor, message ----
     this.statusLine = h('p', { class: 'code-status', id: 'code-status', 'aria-live': 'polite' }, '');
     this.bannerText = h('span', {}, '');
     const dismiss = h('button', { type: 'button', class: 'icon-button', 'aria-label': 'Dismiss' }, '×');
     dismiss.addEventListener('click', () => (this.banner.hidden = true));
-    this.banner = h('div', { class: 'code-banner', id: 'code-banner', role: 'alert', hidden: true }, this.bannerText, dismiss);
+    this.banner = h(
+      'div',
+      { class: 'code-banner', id: 'code-banner', role: 'alert', hidden: true },
+      this.bannerText,
+      dismiss,
+    );
     const editorBox = h('div', { class: 'code-editor', id: 'code-editor' });
     this.view = new EditorView({ state: this.states.get(this.current)!, parent: editorBox });
-    this.message = h('button', { type: 'button', class: 'code-message', id: 'code-message', hidden: true, title: 'Go to the error' });
+    this.message = h('button', {
+      type: 'button',
+      class: 'code-message',
+      id: 'code-message',
+      hidden: true,
+      title: 'Go to the error',
+    });
     this.message.addEventListener('click', () => this.goToError());
 
     // ---- actions ----
@@ -142,22 +198,49 @@ class CodePanel implements PanelHandle {
     this.compareButton.addEventListener('click', () => void this.runCompare());
     const exportButton = h('button', { type: 'button', class: 'code-button', id: 'code-export' }, 'Export');
     exportButton.addEventListener('click', () => this.exportCode());
-    this.fileInput = h('input', { type: 'file', accept: '.json,application/json', id: 'code-import-file', class: 'visually-hidden', tabindex: -1 });
+    this.fileInput = h('input', {
+      type: 'file',
+      accept: '.json,application/json',
+      id: 'code-import-file',
+      class: 'visually-hidden',
+      tabindex: -1,
+    });
     this.fileInput.addEventListener('change', () => void this.importFile());
     const importButton = h('button', { type: 'button', class: 'code-button', id: 'code-import' }, 'Import');
     importButton.addEventListener('click', () => this.fileInput.click());
     const contract = h('input', { type: 'checkbox', id: 'code-contract', checked: true });
     contract.addEventListener('change', () => host.setContractCheck(contract.checked));
-    const contractToggle = h('label', { class: 'code-check', title: 'Check every stream after each of your stages (off: faster, unchecked)' },
-      contract, 'Contract check');
+    const contractToggle = h(
+      'label',
+      { class: 'code-check', title: 'Check every stream after each of your stages (off: faster, unchecked)' },
+      contract,
+      'Contract check',
+    );
     this.note = h('p', { class: 'code-note', id: 'code-note', 'aria-live': 'polite', hidden: true }, '');
 
-    this.element = h('section', { class: 'code-panel', id: 'code-panel', 'aria-label': 'Your code' },
+    this.element = h(
+      'section',
+      { class: 'code-panel', id: 'code-panel', 'aria-label': 'Your code' },
       h('header', { class: 'code-head' }, h('h2', {}, 'Your code'), tablist),
       h('div', { class: 'code-toolbar' }, run, stop, reset, h('span', { class: 'spacer' }), this.switcher),
-      this.statusLine, this.banner, editorBox, this.message,
-      h('div', { class: 'code-actions' }, this.compareButton, exportButton, importButton, this.fileInput, h('span', { class: 'spacer' }), contractToggle),
-      this.note, this.compare.element, this.profiler.element);
+      this.statusLine,
+      this.banner,
+      editorBox,
+      this.message,
+      h(
+        'div',
+        { class: 'code-actions' },
+        this.compareButton,
+        exportButton,
+        importButton,
+        this.fileInput,
+        h('span', { class: 'spacer' }),
+        contractToggle,
+      ),
+      this.note,
+      this.compare.element,
+      this.profiler.element,
+    );
     container.append(this.element);
     // Ctrl/Cmd+Enter anywhere in the panel runs the tab (the editor handles its own).
     this.element.addEventListener('keydown', (e) => {
@@ -193,7 +276,7 @@ class CodePanel implements PanelHandle {
     this.apply(tab, replaceAll(this.stateOf(tab), text));
   }
 
-  async setCode(stage: SwappableStage, source: string): Promise<StageResult> {
+  async setCode(stage: StageName, source: string): Promise<StageResult> {
     this.setText(stage, source);
     return this.run(stage);
   }
@@ -206,7 +289,7 @@ class CodePanel implements PanelHandle {
     if (error) return this.syntaxError('helpers', { ...error, module: 'helpers' });
     this.setError('helpers', null);
     // The stages that run student code, and those stopped by an error in helpers.js.
-    const using = SWAPPABLE.filter((stage) => {
+    const using = STAGES.filter((stage) => {
       const s = this.statusOf(stage);
       return s.mode === 'mine' || s.mode === 'sending' || (s.mode === 'error' && s.error?.module === 'helpers');
     });
@@ -219,7 +302,7 @@ class CodePanel implements PanelHandle {
     return result;
   }
 
-  useReference(stage: SwappableStage): void {
+  useReference(stage: StageName): void {
     this.runs.set(stage, (this.runs.get(stage) ?? 0) + 1); // a Run still on its way is void
     this.host.useReference(stage);
     this.status.set(stage, { ...this.statusOf(stage), mode: 'reference', reason: 'switched', sent: null });
@@ -227,7 +310,7 @@ class CodePanel implements PanelHandle {
   }
 
   stop(): void {
-    for (const stage of SWAPPABLE) {
+    for (const stage of STAGES) {
       this.runs.set(stage, (this.runs.get(stage) ?? 0) + 1);
       this.host.useReference(stage);
       this.toReference(stage, 'stopped');
@@ -236,11 +319,17 @@ class CodePanel implements PanelHandle {
   }
 
   /** A stage is back on the reference; one that ran student code says why. */
-  private toReference(stage: SwappableStage, reason: TabStatus['reason']): void {
+  private toReference(stage: StageName, reason: TabStatus['reason']): void {
     const s = this.statusOf(stage);
     const ran = s.mode !== 'reference';
     const error = s.error?.kind === 'syntax' ? s.error : null; // the text still has it
-    this.status.set(stage, { ...s, mode: 'reference', reason: ran || reason === 'runaway' ? reason : s.reason, sent: null, error });
+    this.status.set(stage, {
+      ...s,
+      mode: 'reference',
+      reason: ran || reason === 'runaway' ? reason : s.reason,
+      sent: null,
+      error,
+    });
   }
 
   show(tab: TabName): void {
@@ -265,7 +354,7 @@ class CodePanel implements PanelHandle {
 
   // ---- running ----------------------------------------------------------------
 
-  private async runStage(stage: SwappableStage): Promise<StageResult> {
+  private async runStage(stage: StageName): Promise<StageResult> {
     const source = this.getCode(stage);
     const helpers = this.getCode('helpers');
     const own = checkSource(source, 'stage');
@@ -299,7 +388,7 @@ class CodePanel implements PanelHandle {
   }
 
   /** Shows a syntax error found before sending; nothing was sent. */
-  private syntaxError(tab: TabName, error: ModuleCodeError): StageResult {
+  private syntaxError(tab: TabName, error: LocatedError): StageResult {
     const shown: ShownError = { ...error, kind: 'syntax' };
     this.status.set(tab, { ...this.statusOf(tab), error: shown });
     const where = error.module === 'helpers' ? 'helpers' : tab;
@@ -311,7 +400,7 @@ class CodePanel implements PanelHandle {
   }
 
   /** A stage that failed to start or failed while running: it is on the reference now. */
-  private fail(stage: SwappableStage, error: ShownError): void {
+  private fail(stage: StageName, error: ShownError): void {
     this.status.set(stage, { mode: 'error', reason: 'switched', sent: null, error });
     const where: TabName = error.module === 'helpers' ? 'helpers' : stage;
     if (where === 'helpers') this.status.set('helpers', { ...this.statusOf('helpers'), error });
@@ -326,7 +415,7 @@ class CodePanel implements PanelHandle {
         this.refresh();
         break;
       case 'runaway':
-        for (const stage of SWAPPABLE) {
+        for (const stage of STAGES) {
           this.runs.set(stage, (this.runs.get(stage) ?? 0) + 1);
           this.toReference(stage, stage === e.stage ? 'runaway' : 'restarted');
         }
@@ -392,10 +481,17 @@ class CodePanel implements PanelHandle {
       return;
     }
     const name = tab === 'helpers' ? 'helpers.js' : `${tab} stage`;
-    if (!this.ask(`Replace your ${name} code with the starter code?\n\nYour text stays in the editor's undo history: press ${isMac ? '⌘' : 'Ctrl'}+Z to bring it back.`)) return;
+    if (
+      !this.ask(
+        `Replace your ${name} code with the starter code?\n\nYour text stays in the editor's undo history: press ${isMac ? '⌘' : 'Ctrl'}+Z to bring it back.`,
+      )
+    )
+      return;
     this.show(tab);
     this.apply(tab, replaceAll(this.stateOf(tab), this.starters[tab]));
-    this.say(`The ${name} is back to the starter code (${isMac ? '⌘' : 'Ctrl'}+Z undoes it). It runs when you press Run.`);
+    this.say(
+      `The ${name} is back to the starter code (${isMac ? '⌘' : 'Ctrl'}+Z undoes it). It runs when you press Run.`,
+    );
   }
 
   private exportCode(): void {
@@ -450,8 +546,8 @@ class CodePanel implements PanelHandle {
     goTo(this.view, error.line, error.column);
   }
 
-  private running(): SwappableStage[] {
-    return SWAPPABLE.filter((s) => this.statusOf(s).mode === 'mine');
+  private running(): StageName[] {
+    return STAGES.filter((s) => this.statusOf(s).mode === 'mine');
   }
 
   private refresh(): void {
@@ -461,7 +557,14 @@ class CodePanel implements PanelHandle {
       const selected = tab === this.current;
       button.setAttribute('aria-selected', String(selected));
       button.tabIndex = selected ? 0 : -1;
-      button.dataset.mode = tab === 'helpers' ? (s.error ? 'error' : 'helpers') : s.error?.kind === 'syntax' && s.mode !== 'mine' ? 'error' : s.mode;
+      button.dataset.mode =
+        tab === 'helpers'
+          ? s.error
+            ? 'error'
+            : 'helpers'
+          : s.error?.kind === 'syntax' && s.mode !== 'mine'
+            ? 'error'
+            : s.mode;
     }
     const stage = isStage(this.current);
     this.switcher.hidden = !stage;
@@ -485,4 +588,3 @@ class CodePanel implements PanelHandle {
     this.statusLine.dataset.mode = s.error ? 'error' : s.mode;
   }
 }
-

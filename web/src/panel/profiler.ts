@@ -4,7 +4,9 @@
 // reference's time for the same frame. Frames arrive as 'profile' events; the bars
 // follow a running average and are redrawn a few times a second.
 import { h } from '../ui/dom';
-import { SWAPPABLE, type HostEvent, type SwappableStage } from './host';
+import type { HostEvent } from '../engine/stage-host';
+import { PROFILE_ROWS } from '../engine/protocol';
+import { STAGES, type StageName } from '../engine/core';
 
 type Profile = Extract<HostEvent, { type: 'profile' }>;
 
@@ -39,7 +41,7 @@ export class StageProfiler {
   private readonly legend: HTMLElement;
   private readonly avg = new Map<string, number>();
   private reference: Record<string, number> | null = null;
-  private student: SwappableStage[] = [];
+  private student: StageName[] = [];
   private fps = 0;
   private dirty = false;
   private readonly timer: ReturnType<typeof setInterval>;
@@ -47,12 +49,22 @@ export class StageProfiler {
   constructor() {
     this.headline = h('span', { class: 'profile-headline' }, 'waiting for frames…');
     this.table = h('div', { class: 'profile-rows' });
-    this.legend = h('p', { class: 'profile-legend', hidden: true },
-      h('span', { class: 'swatch mine' }), ' your code  ',
-      h('span', { class: 'swatch ref' }), ' reference, measured by Compare');
-    this.element = h('section', { class: 'code-profile', id: 'code-profile', 'aria-label': 'Time per stage' },
-      h('h3', {}, 'Profile', this.headline), this.table, this.legend);
-    for (const stage of SWAPPABLE) this.row(stage);
+    this.legend = h(
+      'p',
+      { class: 'profile-legend', hidden: true },
+      h('span', { class: 'swatch mine' }),
+      ' your code  ',
+      h('span', { class: 'swatch ref' }),
+      ' reference, measured by Compare',
+    );
+    this.element = h(
+      'section',
+      { class: 'code-profile', id: 'code-profile', 'aria-label': 'Time per stage' },
+      h('h3', {}, 'Profile', this.headline),
+      this.table,
+      this.legend,
+    );
+    for (const row of PROFILE_ROWS) this.row(row);
     this.timer = setInterval(() => this.dirty && this.draw(), REDRAW_MS);
   }
 
@@ -95,7 +107,10 @@ export class StageProfiler {
 
   private draw(): void {
     this.dirty = false;
-    const names = [...SWAPPABLE as readonly string[], ...[...this.avg.keys()].filter((k) => !(SWAPPABLE as readonly string[]).includes(k))];
+    const names = [
+      ...(STAGES as readonly string[]),
+      ...[...this.avg.keys()].filter((k) => !(STAGES as readonly string[]).includes(k)),
+    ];
     const total = sum(names.map((n) => this.avg.get(n) ?? 0));
     const refTotal = this.reference ? sum(names.map((n) => this.reference![n] ?? 0)) : 0;
     // One scale for both rows, so a longer bar is a longer time.

@@ -1,11 +1,12 @@
 // What each tab's status line says: whether the stage runs the student's code or the
 // reference, and why. The panel keeps one TabStatus per tab; the words are here, in
 // pure functions, so that they can be read (and tested) in one place.
-import type { ModuleCodeError, SwappableStage } from './host';
+import type { StageName } from '../engine/core';
+import type { LocatedError } from '../engine/student-code';
 
 export type ErrorKind = 'syntax' | 'load' | 'runtime' | 'contract';
 
-export interface ShownError extends ModuleCodeError {
+export interface ShownError extends LocatedError {
   kind: ErrorKind;
 }
 
@@ -32,7 +33,7 @@ export function initialStatus(saved: boolean): TabStatus {
   return { mode: 'reference', reason: saved ? 'saved' : 'starter', sent: null, error: null };
 }
 
-export function where(e: ModuleCodeError): string {
+export function where(e: LocatedError): string {
   const file = e.module === 'helpers' ? ' of helpers.js' : '';
   if (e.line === undefined) return e.module === 'helpers' ? 'helpers.js' : '';
   return e.column === undefined ? `line ${e.line}${file}` : `line ${e.line}, column ${e.column}${file}`;
@@ -52,7 +53,7 @@ export function errorText(e: ShownError): string {
 }
 
 /** The status line of a stage tab. `text` is the editor's text now. */
-export function stageStatusText(stage: SwappableStage, s: TabStatus, text: string): string {
+export function stageStatusText(stage: StageName, s: TabStatus, text: string): string {
   const error = s.error;
   if (error?.kind === 'syntax') {
     const still = s.mode === 'mine' ? 'still running your last Run' : 'still on the reference';
@@ -86,13 +87,14 @@ export function stageStatusText(stage: SwappableStage, s: TabStatus, text: strin
 }
 
 /** The helpers tab's status line: which stages run code that may use it. */
-export function helpersStatusText(s: TabStatus, running: SwappableStage[]): string {
+export function helpersStatusText(s: TabStatus, running: StageName[]): string {
   if (s.error?.kind === 'syntax') return `syntax error at ${where(s.error) || 'the start'}: nothing sent`;
-  if (s.error) return `error${where(s.error) ? ` at ${where(s.error)}` : ''} — the stages using it are on the reference`;
+  if (s.error)
+    return `error${where(s.error) ? ` at ${where(s.error)}` : ''} — the stages using it are on the reference`;
   if (running.length === 0) return "helpers.js · stages that import './helpers.js' get this text when you press Run";
   return `helpers.js · in use by ${running.join(', ')}; Run here sends it to them again`;
 }
 
-export function runawayText(stage: SwappableStage): string {
+export function runawayText(stage: StageName): string {
   return `The ${stage} stage ran for more than 2 s — an endless loop? The render thread was restarted and every stage is on the reference. Your code is unchanged.`;
 }

@@ -5,9 +5,9 @@
 // reported at its line and column (both from 1) and nothing is sent.
 import type { Node } from 'acorn';
 import { parseModule, refusedImport, type ModuleKind } from '../engine/student-code';
-import type { CodeError } from './host';
+import type { LocatedError } from '../engine/student-code';
 
-export function checkSource(source: string, kind: ModuleKind): CodeError | null {
+export function checkSource(source: string, kind: ModuleKind): LocatedError | null {
   const parsed = parseModule(source);
   if (!parsed.ok) return parsed.error;
   const program = parsed.program;
@@ -16,15 +16,25 @@ export function checkSource(source: string, kind: ModuleKind): CodeError | null 
   if (kind === 'stage') {
     const exported = program.body.find((n) => n.type === 'ExportDefaultDeclaration');
     if (!exported) {
-      return { message: 'The stage must be the default export: export default function stage(frame) { ... }', line: 1, column: 1 };
+      return {
+        message: 'The stage must be the default export: export default function stage(frame) { ... }',
+        line: 1,
+        column: 1,
+      };
     }
     const d = (exported as { declaration: Node }).declaration;
-    const callable = ['FunctionDeclaration', 'FunctionExpression', 'ArrowFunctionExpression', 'Identifier'].includes(d.type);
-    if (!callable) return at(exported, 'The default export must be a function that takes the frame: export default function stage(frame) { ... }');
+    const callable = ['FunctionDeclaration', 'FunctionExpression', 'ArrowFunctionExpression', 'Identifier'].includes(
+      d.type,
+    );
+    if (!callable)
+      return at(
+        exported,
+        'The default export must be a function that takes the frame: export default function stage(frame) { ... }',
+      );
   }
   return null;
 }
 
-function at(node: Node, message: string): CodeError {
+function at(node: Node, message: string): LocatedError {
   return { message, line: node.loc!.start.line, column: node.loc!.start.column + 1 };
 }

@@ -1,11 +1,11 @@
 // The panel's tabs: one per stage a student can replace, in pipeline order, and the
 // helpers module the stages share (imported as './helpers.js').
-import { SWAPPABLE, type SwappableStage } from './host';
+import { STAGES, type StageName } from '../engine/core';
 
-export type TabName = SwappableStage | 'helpers';
+export type TabName = StageName | 'helpers';
 
-export const TABS: readonly TabName[] = [...SWAPPABLE, 'helpers'];
+export const TABS: readonly TabName[] = [...STAGES, 'helpers'];
 
-export function isStage(tab: TabName): tab is SwappableStage {
+export function isStage(tab: TabName): tab is StageName {
   return tab !== 'helpers';
 }

@@ -1,16 +1,18 @@
-// The demo page: canvas, profiler overlay and side panel around one render thread.
-// Every change, whether from the panel, the mouse or window.easel, goes through
-// here, so what the panel shows is what the pipeline draws.
-import type { Presenter } from '../engine/present';
-import type { InitInfo, LoadResult, MeshInput, Renderer, SetOptions } from '../engine/renderer';
-import { SHAPE_NAMES } from '../engine/models';
+// The demo page: canvas, frame-rate bar and settings panel around one render
+// thread. Every change, whether from the settings, the mouse or window.easel, goes
+// through here, so what the settings show is what the pipeline draws.
+import type { Presenter } from '../engine/page/present';
+import type { InitInfo, LoadResult } from '../engine/protocol';
+import { SHAPES, type MeshInput } from '../engine/core';
+import type { Renderer } from '../engine/page/renderer';
+import type { Options } from '../engine/options';
 import { formatCount, h } from './dom';
 import { ErrorBox } from './error-box';
 import { BenchmarksView } from './benchmarks/view';
 import { acceptFileDrops } from './file-drop';
 import { OrbitControls } from './orbit-controls';
-import { StatsOverlay } from './overlay';
-import { Panel, type PanelModel, type PanelState } from './panel';
+import { FrameBar } from './frame-bar';
+import { SettingsPanel, type SettingsModel, type SettingsState } from './settings-panel';
 
 const MIN_SIZE = 64;
 const MAX_SIZE = 4096;
@@ -19,10 +21,10 @@ export class Demo {
   readonly renderer: Renderer;
   readonly presenter: Presenter;
   readonly orbit: OrbitControls;
-  readonly panel: Panel;
-  readonly overlay: StatsOverlay;
+  readonly settings: SettingsPanel;
+  readonly frameBar: FrameBar;
   readonly errors: ErrorBox;
-  readonly state: PanelState;
+  readonly state: SettingsState;
   private readonly viewport: HTMLElement;
   private readonly modelNames: string[];
   private resizeTimer = 0;
@@ -42,24 +44,24 @@ export class Demo {
       continuous: true,
     };
 
-    const models: PanelModel[] = [
-      ...SHAPE_NAMES.map((name) => ({ name, triangles: info.shapes[name] ?? 0, group: 'Shapes' as const })),
+    const models: SettingsModel[] = [
+      ...SHAPES.map((name) => ({ name, triangles: info.shapes[name] ?? 0, group: 'Shapes' as const })),
       ...info.models.map((m) => ({ name: m.name, triangles: m.triangles, group: 'Models' as const })),
     ];
     this.modelNames = models.map((m) => m.name);
-    this.panel = new Panel(models, rasters, info.path, {
+    this.settings = new SettingsPanel(models, rasters, info.path, {
       model: (name) => void this.load(name).catch(() => {}),
       file: (file) => void this.loadFile(file).catch(() => {}),
       change: (change) => this.change(change),
     });
-    this.overlay = new StatsOverlay();
+    this.frameBar = new FrameBar();
     this.errors = new ErrorBox();
-    presenter.onPresent((frame, ms, time) => this.overlay.add(frame, ms, time));
+    presenter.onPresent((frame, _ms, time) => this.frameBar.add(frame, time));
     renderer.onError = (message) => this.errors.show('Rendering failed', message);
 
     canvas.tabIndex = 0;
     canvas.setAttribute('aria-label', 'Rendered picture; drag to rotate the camera');
-    const frame = h('div', { class: 'frame' }, canvas, this.overlay.element, h('div', { class: 'drop-hint' }, 'Drop an OBJ or PLY file'));
+    const frame = h('div', { class: 'frame' }, canvas, h('div', { class: 'drop-hint' }, 'Drop an OBJ or PLY file'));
     const keys = h(
       'p',
       { class: 'camera-keys' },
@@ -72,11 +74,16 @@ export class Demo {
         ['R', 'reset view'],
       ].map(([key, what]) => h('span', {}, h('kbd', {}, key), ` ${what}`)),
     );
-    this.viewport = h('main', { class: 'viewport' }, h('div', { class: 'stage' }, frame, keys), this.errors.element);
-    root.append(h('div', { class: 'app' }, this.viewport, this.panel.element));
-    // The Benchmarks view (ui/benchmarks/), opened from the side panel.
+    this.viewport = h(
+      'main',
+      { class: 'viewport' },
+      h('div', { class: 'stage' }, this.frameBar.element, frame, keys),
+      this.errors.element,
+    );
+    root.append(h('div', { class: 'app' }, this.viewport, this.settings.element));
+    // The Benchmarks view (ui/benchmarks/), opened from the settings panel.
     const benchmarks = new BenchmarksView(() => this.restorer());
-    this.panel.element.querySelector('footer')!.before(benchmarks.opener);
+    this.settings.element.querySelector('footer')!.before(benchmarks.opener);
     root.append(benchmarks.element);
     acceptFileDrops(frame, (file) => void this.loadFile(file).catch(() => {}));
 
@@ -84,7 +91,7 @@ export class Demo {
     this.orbit.onChange = (camera) => void this.send({ camera });
     new ResizeObserver(() => this.fitLater()).observe(this.viewport);
 
-    this.panel.update(this.state);
+    this.settings.update(this.state);
     void this.send({
       shading: this.state.shading,
       raster: this.state.raster,
@@ -110,8 +117,8 @@ export class Demo {
 
   /** Options from window.easel (checked there, before they are sent) or from the
    * panel; the render thread checks them again (engine/options.ts). */
-  set(options: SetOptions): Promise<void> {
-    const panel: Partial<PanelState> = {};
+  set(options: Options): Promise<void> {
+    const panel: Partial<SettingsState> = {};
     if (options.shading !== undefined) panel.shading = this.state.shading = options.shading;
     if (options.raster !== undefined) panel.raster = this.state.raster = options.raster;
     if (options.zbuffer !== undefined) panel.zbuffer = this.state.zbuffer = options.zbuffer;
@@ -123,7 +130,7 @@ export class Demo {
       panel.size = this.state.size = `${options.width ?? w}x${options.height ?? hgt}`;
     }
     if (options.camera) this.orbit.setCamera(options.camera);
-    this.panel.update(panel);
+    this.settings.update(panel);
     return this.send(options);
   }
 
@@ -139,11 +146,11 @@ export class Demo {
 
   setContinuous(continuous: boolean): void {
     this.state.continuous = continuous;
-    this.panel.update({ continuous });
+    this.settings.update({ continuous });
     this.renderer.run(continuous);
   }
 
-  private change(change: Partial<PanelState>): void {
+  private change(change: Partial<SettingsState>): void {
     if (change.continuous !== undefined) this.setContinuous(change.continuous);
     if (change.size !== undefined) {
       this.state.size = change.size;
@@ -154,8 +161,8 @@ export class Demo {
       }
     }
     const { shading, raster, zbuffer, cull, debug } = change;
-    const options: SetOptions = { shading, raster, zbuffer, cull, debug };
-    for (const key of Object.keys(options) as Array<keyof SetOptions>) if (options[key] === undefined) delete options[key];
+    const options: Options = { shading, raster, zbuffer, cull, debug };
+    for (const key of Object.keys(options) as Array<keyof Options>) if (options[key] === undefined) delete options[key];
     if (Object.keys(options).length) void this.set(options);
   }
 
@@ -163,8 +170,10 @@ export class Demo {
     try {
       const result = await loading;
       this.state.model = label;
-      this.panel.update({ model: label });
-      this.panel.setModelInfo(`${formatCount(result.triangles)} triangles · ${formatCount(result.vertices)} vertices`);
+      this.settings.update({ model: label });
+      this.settings.setModelInfo(
+        `${formatCount(result.triangles)} triangles · ${formatCount(result.vertices)} vertices`,
+      );
       this.errors.hide();
       this.orbit.fit(result.bounds);
       this.orbit.flush();
@@ -172,14 +181,16 @@ export class Demo {
     } catch (error) {
       const message = error instanceof Error ? error.message : String(error);
       this.errors.show(`Could not load ${label}`, message);
-      this.panel.update({ model: this.state.model }); // the picker goes back to what is shown
+      this.settings.update({ model: this.state.model }); // the picker goes back to what is shown
       throw error;
     }
   }
 
-  private send(options: SetOptions): Promise<void> {
+  private send(options: Options): Promise<void> {
     const sent = this.renderer.set(options);
-    sent.catch((error) => this.errors.show('Option not applied', error instanceof Error ? error.message : String(error)));
+    sent.catch((error) =>
+      this.errors.show('Option not applied', error instanceof Error ? error.message : String(error)),
+    );
     return sent;
   }
 
@@ -199,10 +210,13 @@ export class Demo {
     const padX = parseFloat(style.paddingLeft) + parseFloat(style.paddingRight);
     const padY = parseFloat(style.paddingTop) + parseFloat(style.paddingBottom);
     const clamp = (v: number) => Math.max(MIN_SIZE, Math.min(MAX_SIZE, Math.floor(v)));
-    const caption = this.viewport.querySelector<HTMLElement>('.camera-keys');
-    const below = caption ? caption.offsetHeight + 12 : 0;
+    // The frame-rate bar above the picture and the camera keys below it, each with the stage's gap.
+    const around = [...this.viewport.querySelectorAll<HTMLElement>('.stage > :not(.frame)')].reduce(
+      (sum, e) => sum + e.offsetHeight + 12,
+      0,
+    );
     const width = clamp(this.viewport.clientWidth - padX);
-    const height = clamp(this.viewport.clientHeight - padY - below);
+    const height = clamp(this.viewport.clientHeight - padY - around);
     if (width === this.presenter.canvas.width && height === this.presenter.canvas.height) return;
     void this.send({ width, height });
   }

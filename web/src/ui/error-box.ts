@@ -12,7 +12,13 @@ export class ErrorBox {
     this.message = h('pre', { class: 'message', id: 'error-message' }, '');
     const close = h('button', { type: 'button', class: 'close', 'aria-label': 'Dismiss' }, '×');
     close.addEventListener('click', () => this.hide());
-    this.element = h('div', { class: 'error-box', id: 'error', role: 'alert', hidden: true }, close, this.title, this.message);
+    this.element = h(
+      'div',
+      { class: 'error-box', id: 'error', role: 'alert', hidden: true },
+      close,
+      this.title,
+      this.message,
+    );
   }
 
   show(title: string, message: string): void {

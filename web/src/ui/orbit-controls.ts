@@ -5,7 +5,8 @@
 //   arrow keys rotate, + and - zoom, R resets to the model's fitted view.
 // It produces the camera options the pipeline takes; near and far are left out, so
 // the core fits them to the scene.
-import type { Bounds, CameraOptions } from '../engine/renderer';
+import type { Bounds } from '../engine/protocol';
+import type { CameraOptions } from '../engine/options';
 
 const DEG = Math.PI / 180;
 const TURN_PER_PIXEL = 0.5 * DEG; // radians, for a pixel of drag
@@ -57,8 +58,10 @@ export class OrbitControls {
     const tanY = FILL * Math.tan(0.5 * this.fovY * DEG);
     const tanX = tanY * aspect;
     // The home camera's axes: right, up, and back towards the eye.
-    const sa = Math.sin(HOME_AZIMUTH), ca = Math.cos(HOME_AZIMUTH);
-    const se = Math.sin(HOME_ELEVATION), ce = Math.cos(HOME_ELEVATION);
+    const sa = Math.sin(HOME_AZIMUTH),
+      ca = Math.cos(HOME_AZIMUTH);
+    const se = Math.sin(HOME_ELEVATION),
+      ce = Math.cos(HOME_ELEVATION);
     let distance = 0;
     for (let i = 0; i < 8; i++) {
       const px = (i & 1 ? max[0] : min[0]) - center[0];
@@ -88,7 +91,9 @@ export class OrbitControls {
   setCamera(camera: CameraOptions): void {
     const [ex, ey, ez] = camera.eye;
     const [tx, ty, tz] = camera.target;
-    const dx = ex - tx, dy = ey - ty, dz = ez - tz;
+    const dx = ex - tx,
+      dy = ey - ty,
+      dz = ez - tz;
     this.target = [tx, ty, tz];
     this.distance = Math.hypot(dx, dy, dz) || 1e-6;
     this.elevation = Math.asin(Math.max(-1, Math.min(1, dy / this.distance)));
@@ -140,8 +145,10 @@ export class OrbitControls {
     const height = this.element.getBoundingClientRect().height || 600;
     const worldPerPixel = (2 * this.distance * Math.tan(0.5 * this.fovY * DEG)) / height;
     // The camera's right and up axes, from the azimuth and elevation.
-    const sa = Math.sin(this.azimuth), ca = Math.cos(this.azimuth);
-    const se = Math.sin(this.elevation), ce = Math.cos(this.elevation);
+    const sa = Math.sin(this.azimuth),
+      ca = Math.cos(this.azimuth);
+    const se = Math.sin(this.elevation),
+      ce = Math.cos(this.elevation);
     const right = [ca, 0, -sa];
     const up = [-se * sa, ce, -se * ca];
     for (let i = 0; i < 3; i++) this.target[i] += worldPerPixel * (-dx * right[i] + dy * up[i]);
@@ -175,7 +182,8 @@ export class OrbitControls {
   private pointerMove = (e: PointerEvent): void => {
     const drag = this.drag;
     if (!drag || drag.id !== e.pointerId) return;
-    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
+    const dx = e.clientX - drag.x,
+      dy = e.clientY - drag.y;
     drag.x = e.clientX;
     drag.y = e.clientY;
     if (drag.pan) this.pan(dx, dy);
@@ -196,7 +204,8 @@ export class OrbitControls {
 
   private keyDown = (e: KeyboardEvent): void => {
     const t = e.target as HTMLElement | null;
-    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.isContentEditable)) return;
+    if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.isContentEditable))
+      return;
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     const step = 10; // pixels of drag: 5 degrees
     switch (e.key) {

@@ -168,9 +168,7 @@ struct NormalsView : ShaderBase {
     persp.load(f, v);
     load_normals(f, v, nrm);
   }
-  uint32_t shade(glm::vec3 b, float) const {
-    return pack_rgb(glm::normalize(nrm.at(persp.weights(b))) * 0.5f + 0.5f);
-  }
+  uint32_t shade(glm::vec3 b, float) const { return pack_rgb(glm::normalize(nrm.at(persp.weights(b))) * 0.5f + 0.5f); }
 };
 
 // Debug view: each triangle in its own colour, hashed from its number in the
@@ -213,20 +211,47 @@ inline bool write_fragment(const Framebuffer& t, const S& s, int p, float z, glm
 // rasterizer loop, instantiated for that shader. Wireframe draws no triangles.
 template <class Fn>
 void with_shader(const Frame& f, Fn&& fn) {
-  if (f.target.overdraw) { OverdrawCount s(f); return fn(s); }
+  if (f.target.overdraw) {
+    OverdrawCount s(f);
+    return fn(s);
+  }
   switch (f.options->debug) {
-    case Debug::Depth: { DepthView s(f); return fn(s); }
-    case Debug::Normals: { NormalsView s(f); return fn(s); }
-    case Debug::Triangles: { TrianglesView s(f); return fn(s); }
+    case Debug::Depth: {
+      DepthView s(f);
+      return fn(s);
+    }
+    case Debug::Normals: {
+      NormalsView s(f);
+      return fn(s);
+    }
+    case Debug::Triangles: {
+      TrianglesView s(f);
+      return fn(s);
+    }
     default: break;
   }
   switch (f.options->shading) {
     case Shading::Wireframe: return;
-    case Shading::Flat: { FlatShader s(f); return fn(s); }
-    case Shading::Gouraud: { GouraudShader s(f); return fn(s); }
-    case Shading::Phong: { PhongShader s(f); return fn(s); }
-    case Shading::Textured: { TexturedShader s(f); return fn(s); }
-    case Shading::Bump: { BumpShader s(f); return fn(s); }
+    case Shading::Flat: {
+      FlatShader s(f);
+      return fn(s);
+    }
+    case Shading::Gouraud: {
+      GouraudShader s(f);
+      return fn(s);
+    }
+    case Shading::Phong: {
+      PhongShader s(f);
+      return fn(s);
+    }
+    case Shading::Textured: {
+      TexturedShader s(f);
+      return fn(s);
+    }
+    case Shading::Bump: {
+      BumpShader s(f);
+      return fn(s);
+    }
   }
 }
 

@@ -137,7 +137,11 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
     e[i] = make_edge(X[a], Y[a], X[b], Y[b], px, py);
   }
   const int64_t size = positive ? area : -area;
-  Box box{minX, maxX, minY, maxY, 1.0f / float(size),
+  Box box{minX,
+          maxX,
+          minY,
+          maxY,
+          1.0f / float(size),
           PlaneDepth<double>(glm::vec3(f.screenZ[v[0]], f.screenZ[v[1]], f.screenZ[v[2]]), double(size))};
   shader.triangle(v, id);
 

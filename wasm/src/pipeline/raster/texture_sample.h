@@ -54,8 +54,12 @@ inline Footprint footprint(float u, float v, int w, int h, Wrap wrap) {
   float y = wrap_unit(v, wrap) * float(h) - 0.5f;
   float fx0 = std::floor(x), fy0 = std::floor(y);
   int ix = int(fx0), iy = int(fy0);  // in [-1, w - 1]
-  return {wrap_index(ix, w, wrap), wrap_index(ix + 1, w, wrap),
-          wrap_index(iy, h, wrap), wrap_index(iy + 1, h, wrap), x - fx0, y - fy0};
+  return {wrap_index(ix, w, wrap),
+          wrap_index(ix + 1, w, wrap),
+          wrap_index(iy, h, wrap),
+          wrap_index(iy + 1, h, wrap),
+          x - fx0,
+          y - fy0};
 }
 
 // Nearest: the texel that contains the point, i.e. floor(u * w).

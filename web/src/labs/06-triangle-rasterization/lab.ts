@@ -3,16 +3,18 @@
 // per frame, so that each one's pixels can be told apart: what the student's
 // stage covers against what the reference covers, triangle by triangle, and on
 // meshes how many triangles covered each pixel (a fill rule covers each once).
-import { between, pictureFinding, seeded, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
+import { between, pictureFinding, type Check, type Finding } from '../lab-check';
+import { defineLab } from '../define-lab';
+import { seeded } from '../seeded.js';
 import { pictureCheck } from '../scene-checks';
-import type { LabRunner } from '../../engine/lab-runner';
+import type { LabRunner } from '../lab-runner';
 import type { LabScene } from '../../engine/lab-scene';
-import type { SetOptions } from '../../engine/protocol';
+import type { Options } from '../../engine/options';
 import { H, W, cornersText, countPicture, coverage, loadTriangles, type Mask, type Tri } from '../raster-checks';
 
-export const scene: LabScene = { shape: 'teapot', objects: [{ scale: [0.9, 0.9, 0.9], spin: [0, 30, 0] }] };
+const scene: LabScene = { shape: 'teapot', objects: [{ scale: [0.9, 0.9, 0.9], spin: [0, 30, 0] }] };
 
-export const view: SetOptions = {
+const view: Options = {
   shading: 'flat',
   raster: 'dda',
   zbuffer: false,
@@ -23,11 +25,12 @@ export const view: SetOptions = {
 // Float rounding: the reference's DDA steps in float; one in doubles may put a
 // centre that lies within 1e-5 pixel of an edge on its other side.
 const ALLOWED = 2;
-const FLAT: SetOptions = { raster: 'dda', zbuffer: false };
+const FLAT: Options = { raster: 'dda', zbuffer: false };
 
 /** Pixels one mask covers and the other does not. */
 function difference(yours: Mask, reference: Mask): { extra: number; missing: number } {
-  let extra = 0, missing = 0;
+  let extra = 0,
+    missing = 0;
   for (let p = 0; p < yours.length; p++) {
     if (yours[p] > reference[p]) extra++;
     else if (yours[p] < reference[p]) missing++;
@@ -42,17 +45,28 @@ function perTriangle(id: string, title: string, what: string, tris: () => { tri:
     title,
     run(runner): Finding {
       const cases = tris();
-      loadTriangles(runner, cases.map((c) => c.tri), FLAT);
+      loadTriangles(
+        runner,
+        cases.map((c) => c.tri),
+        FLAT,
+      );
       let total = 0;
       let worst: { t: number; extra: number; missing: number; yours: Mask; reference: Mask } | null = null;
       cases.forEach((_, t) => {
-        const yours = coverage(runner, true, t), reference = coverage(runner, false, t);
+        const yours = coverage(runner, true, t),
+          reference = coverage(runner, false, t);
         const d = difference(yours, reference);
         total += d.extra + d.missing;
         if (d.extra + d.missing > (worst ? worst.extra + worst.missing : 0)) worst = { t, ...d, yours, reference };
       });
       const compared = `the pixels your raster stage covers against the reference's, each of ${cases.length} ${what} drawn alone in a ${W}x${H} framebuffer`;
-      if (!worst) return { pass: true, compared, detail: 'every triangle covers the same pixels as the reference\'s', numbers: { differing: 0, triangles: cases.length } };
+      if (!worst)
+        return {
+          pass: true,
+          compared,
+          detail: "every triangle covers the same pixels as the reference's",
+          numbers: { differing: 0, triangles: cases.length },
+        };
       const { t, extra, missing, yours, reference } = worst;
       const c = cases[t];
       const name = c.name ? `${c.name}, ` : '';
@@ -72,13 +86,21 @@ function sharedEdges(runner: LabRunner): Finding {
   loadTriangles(runner, tris, FLAT);
   const counts = [new Uint8Array(W * H), new Uint8Array(W * H)];
   for (let t = 0; t < tris.length; t++) {
-    [true, false].forEach((student, k) => coverage(runner, student, t).forEach((v, p) => (counts[k][p] += v)));
+    [true, false].forEach((student, k) => {
+      coverage(runner, student, t).forEach((v, p) => {
+        counts[k][p] += v;
+      });
+    });
   }
   const [yours, reference] = counts;
-  let twice = 0, gaps = 0, moreThanReference = 0;
+  let twice = 0,
+    gaps = 0,
+    outside = 0,
+    moreThanReference = 0;
   for (let p = 0; p < yours.length; p++) {
     if (yours[p] > 1) twice++;
     if (yours[p] === 0 && reference[p] > 0) gaps++;
+    if (yours[p] > 0 && reference[p] === 0) outside++;
     if (yours[p] !== reference[p]) moreThanReference++;
   }
   const compared = `how many triangles cover each pixel, the triangles of a fan and of a grid that share their edges drawn one by one, yours against the reference's (grey once, red more than once)`;
@@ -86,21 +108,42 @@ function sharedEdges(runner: LabRunner): Finding {
   const pass = twice === 0 && moreThanReference <= ALLOWED;
   const detail = pass
     ? `every pixel inside the meshes is covered exactly once, as the reference covers it`
-    : `${twice} pixels are covered by two triangles (double hits on shared edges: the fill rule), ${gaps} pixels inside are covered by none (cracks); ${moreThanReference} pixels differ from the reference's counts (allowed ${ALLOWED})`;
-  return { ...finding, pass, detail, numbers: { twice, gaps, differing: moreThanReference, allowed: ALLOWED } };
+    : `${twice} pixels are covered by two triangles (double hits on shared edges: the fill rule), ${gaps} pixels inside are covered by none (cracks), ${outside} outside the meshes are covered (a row or a column past an edge); ${moreThanReference} pixels differ from the reference's counts (allowed ${ALLOWED})`;
+  return {
+    ...finding,
+    pass,
+    detail,
+    numbers: { twice, gaps, outside, differing: moreThanReference, allowed: ALLOWED },
+  };
 }
 
-/** A fan of 10 triangles round an off-grid centre, and a grid of 3 x 2 quads split in two. */
+/**
+ * A fan of 10 triangles round an off-grid centre, and a grid of 3 x 2 quads split
+ * in two whose left side runs down a column of centres and whose middle and bottom
+ * rows of corners lie on rows of centres, level: there a span or a row off by one
+ * covers a centre twice or leaves it out.
+ */
 function meshes(): Tri[] {
   const random = seeded(602);
-  const cx = 24.37, cy = 31.81, tris: Tri[] = [];
+  const cx = 24.37,
+    cy = 31.81,
+    tris: Tri[] = [];
   const ring = Array.from({ length: 10 }, (_, k) => {
-    const a = (2 * Math.PI * k) / 10 + between(random, -0.2, 0.2), r = between(random, 14, 20);
+    const a = (2 * Math.PI * k) / 10 + between(random, -0.2, 0.2),
+      r = between(random, 14, 20);
     return [cx + r * Math.cos(a), cy + r * Math.sin(a)];
   });
-  ring.forEach((p, k) => tris.push([cx, cy, ...p, ...ring[(k + 1) % ring.length]]));
-  const x0 = 50.5, y0 = 8.25, dx = 13.75, dy = 23.5;
-  const at = (i: number, j: number) => [x0 + i * dx + (j % 2) * 2.125, y0 + j * dy + (i % 2) * 1.5];
+  ring.forEach((p, k) => {
+    tris.push([cx, cy, ...p, ...ring[(k + 1) % ring.length]]);
+  });
+  const x0 = 50.5,
+    y0 = 8.5,
+    dx = 13.75,
+    dy = 24;
+  const at = (i: number, j: number) => [
+    x0 + i * dx + (i % 2) * (j % 2) * 2.125,
+    y0 + j * dy + (j === 0 ? (i % 2) * 1.5 : 0),
+  ];
   for (let i = 0; i < 3; i++)
     for (let j = 0; j < 2; j++) {
       const [a, b, c, d] = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
@@ -114,7 +157,8 @@ function randomTriangles(): { tri: Tri }[] {
   const random = seeded(601);
   return Array.from({ length: 24 }, () => {
     const size = between(random, 2, 40);
-    const cx = between(random, 4, W - 4), cy = between(random, 4, H - 4);
+    const cx = between(random, 4, W - 4),
+      cy = between(random, 4, H - 4);
     const tri = [0, 1, 2].flatMap(() => [cx + between(random, -size, size) / 2, cy + between(random, -size, size) / 2]);
     return { tri };
   });
@@ -127,7 +171,8 @@ function hardCases(): { tri: Tri; name: string }[] {
     { name: 'a flat bottom on a row of pixel centres', tri: [40.25, 4.125, 30.5, 18.5, 52.5, 18.5] },
     { name: 'a vertical left edge through pixel centres', tri: [60.5, 4.5, 60.5, 24.5, 75.75, 14.25] },
     { name: 'a vertical right edge through pixel centres', tri: [90.5, 4.5, 90.5, 24.5, 79.25, 14.25] },
-    { name: 'corners on pixel centres', tri: [8.5, 30.5, 20.5, 42.5, 4.5, 50.5] },
+    // Slopes of 1, -4 and -1/4, exact in float: the top-left rule alone decides its centres on edges.
+    { name: 'corners on pixel centres', tri: [8.5, 30.5, 20.5, 42.5, 4.5, 46.5] },
     { name: 'a sliver thinner than a pixel', tri: [25.1, 28.3, 60.9, 33.6, 25.3, 29.1] },
     { name: 'a tiny triangle round a pixel centre', tri: [70.3, 40.3, 70.8, 40.4, 70.5, 40.9] },
     { name: 'a tiny triangle between centres', tri: [80.6, 40.6, 80.9, 40.6, 80.7, 40.9] },
@@ -149,16 +194,32 @@ function acrossTheEdges(): { tri: Tri; name: string }[] {
   ];
 }
 
-
-export const lab: LabChecks = {
+export default defineLab({
   number: 6,
+  title: 'Triangle rasterization',
+  paper: 'A6',
+  summary: 'The raster stage as a DDA scanline rasterizer: pixel centres, the fill rule, spans cut at the framebuffer.',
+  scene,
+  view,
   stages: ['raster'],
   checks: [
     perTriangle('coverage', 'Coverage', 'seeded triangles of every size', randomTriangles),
     { id: 'shared-edges', title: 'Shared edges covered once', run: sharedEdges },
     perTriangle('hard-cases', 'The hard cases', 'hard cases (named in the report)', hardCases),
-    perTriangle('framebuffer-edges', 'Cut at the framebuffer', 'triangles reaching past the framebuffer', acrossTheEdges),
-    pictureCheck({ id: 'picture', title: 'The picture', scene, t: 1.1, options: view, allowed: 12,
-      compared: "the lab's teapot, flat shaded, drawn by your raster stage against the reference's DDA" }),
+    perTriangle(
+      'framebuffer-edges',
+      'Cut at the framebuffer',
+      'triangles reaching past the framebuffer',
+      acrossTheEdges,
+    ),
+    pictureCheck({
+      id: 'picture',
+      title: 'The picture',
+      scene,
+      t: 1.1,
+      options: view,
+      allowed: 12,
+      compared: "the lab's teapot, flat shaded, drawn by your raster stage against the reference's DDA",
+    }),
   ],
-};
+});

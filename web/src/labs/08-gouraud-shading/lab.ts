@@ -4,17 +4,18 @@
 // perspective-correctly. The checks load meshes without normals, so that the
 // reference averages them from the faces too, and hide the normals the earlier
 // stages turned: the student's stage must make its own.
-import { between, compareNumbers, numbersFinding, seeded, type Check, type Finding, type LabChecks } from '../../engine/lab-check';
-import type { LabRunner, Snapshot } from '../../engine/lab-runner';
-import { pose, poseAt, type LabScene, type Pose } from '../../engine/lab-scene';
-import type { Material } from '../../engine/core';
-import type { SetOptions } from '../../engine/protocol';
-import { loadWithoutNormals, shadedPictureFinding, shapeMesh, withMaterial, type MeshData } from '../shading-checks';
+import { closePicturesFinding, between, compareNumbers, numbersFinding, type Check, type Finding } from '../lab-check';
+import { defineLab } from '../define-lab';
+import { seeded } from '../seeded.js';
+import type { LabRunner, Snapshot } from '../lab-runner';
+import { LAB_BACKGROUND, pose, poseAt, type LabScene, type Pose } from '../../engine/lab-scene';
+import type { Material, Options } from '../../engine/options';
+import { firstFailing, loadWithoutNormals, shapeMesh, withMaterial, type MeshData } from '../shading-checks';
 import { vec } from '../transform-checks';
 
-export const scene: LabScene = { shape: 'teapot', objects: [{ scale: [0.95, 0.95, 0.95], spin: [0, 28, 0] }] };
+const scene: LabScene = { shape: 'teapot', objects: [{ scale: [0.95, 0.95, 0.95], spin: [0, 28, 0] }] };
 
-export const view: SetOptions = {
+const view: Options = {
   shading: 'gouraud',
   raster: 'halfspace',
   zbuffer: true,
@@ -22,17 +23,37 @@ export const view: SetOptions = {
   camera: { eye: [0, 0.95, 2.3], target: [0, 0.05, 0] },
 };
 
-const GOURAUD: SetOptions = { shading: 'gouraud', raster: 'halfspace', zbuffer: true, cull: true, debug: 'none', width: 240, height: 150, background: [20, 23, 29] };
+const GOURAUD: Options = {
+  shading: 'gouraud',
+  raster: 'halfspace',
+  zbuffer: true,
+  cull: true,
+  debug: 'none',
+  width: 240,
+  height: 150,
+  background: LAB_BACKGROUND,
+};
 const CAMERA = { eye: [0.8, 1.4, 5.2], target: [0, 0, 0] };
+const BEHIND = { eye: [-1.5, 0.9, -5.2], target: [0, 0, 0] };
 // From behind the objects the lights are in front of them: there the side the
 // eye sees is lit only at its rim, and a light behind the surface must add nothing.
-const CAMERAS = [{ name: 'from behind', camera: { eye: [-1.5, 0.9, -5.2], target: [0, 0, 0] } }, { name: 'from the front', camera: CAMERA }];
+// With culling off every vertex shows, and an orthographic camera still has its
+// eye direction V = -p / |p|, as the instructions define it.
+const VIEWS: { name: string; options: Options }[] = [
+  { name: 'from behind', options: { camera: BEHIND, cull: true } },
+  { name: 'from the front', options: { camera: CAMERA, cull: true } },
+  {
+    name: 'from above, orthographic, culling off',
+    options: { camera: { eye: [0.5, 5.6, 1.1], target: [0, 0, 0], projection: 'orthographic' }, cull: false },
+  },
+];
 // Normals from view-space faces and the reference's (averaged in object space,
 // then turned) agree to float rounding of unit vectors: a few 1e-6. Unweighted
 // averages on the lumpy ball are off by 1e-2 and more.
 const NORMAL_TOLERANCE = 1e-4;
 // Colours 0 to 1: a quarter of one 8-bit level.
 const COLOUR_TOLERANCE = 1e-3;
+const SHINY: Material = { ambient: 0.05, diffuse: 0.4, specular: 0.9, shininess: 12 };
 
 /** Seeded poses: turned every way, scaled unevenly, side by side. */
 function poses(seed: number, count: number): Pose[] {
@@ -40,7 +61,11 @@ function poses(seed: number, count: number): Pose[] {
   return Array.from({ length: count }, (_, i) => {
     const s = () => between(random, 0.6, 1.3);
     const r = () => between(random, -180, 180);
-    return pose({ scale: [s(), s(), s()], rotate: [r(), r(), r()], translate: [2.4 * (i - (count - 1) / 2), between(random, -0.3, 0.3), between(random, -0.5, 0.5)] });
+    return pose({
+      scale: [s(), s(), s()],
+      rotate: [r(), r(), r()],
+      translate: [2.4 * (i - (count - 1) / 2), between(random, -0.3, 0.3), between(random, -0.5, 0.5)],
+    });
   });
 }
 
@@ -93,17 +118,29 @@ function vertexNormals(runner: LabRunner): Finding {
   const mesh = lumpyBall(runner);
   const ps = poses(801, 3);
   loadWithoutNormals(runner, mesh, ps);
-  const yours = runner.run(true, 'view'), reference = runner.run(false, 'view');
+  const yours = runner.run(true, 'view'),
+    reference = runner.run(false, 'view');
   const perObject = mesh.positions.length / 3;
   const m = compareNumbers(yours.normals, reference.normals, NORMAL_TOLERANCE);
   const compared = `the view-space normal of every vertex after your view stage against the reference's (averaged from the faces, weighted by area), on 3 lumpy balls of ${mesh.indices.length / 3} faces each, turned and unevenly scaled by seeded poses`;
-  return numbersFinding(compared, m, NORMAL_TOLERANCE, (i) => {
-    const v = Math.floor(i / 3);
-    return `${whereIs(perObject, v)} ${'xyz'[i % 3]}, ${poseText(ps[Math.floor(v / perObject)])}`;
-  }, [yours.normals.length, reference.normals.length]);
+  return numbersFinding(
+    compared,
+    m,
+    NORMAL_TOLERANCE,
+    (i) => {
+      const v = Math.floor(i / 3);
+      return `${whereIs(perObject, v)} ${'xyz'[i % 3]}, ${poseText(ps[Math.floor(v / perObject)])}`;
+    },
+    [yours.normals.length, reference.normals.length],
+  );
 }
 
-/** The lit colour of every vertex a kept triangle uses: the teapot posed three ways, under `material`, from each camera; stops at the first camera that fails. */
+/**
+ * The lit colour of every vertex a kept triangle of the reference's uses: the
+ * teapot posed three ways, under `material`, seen from each of VIEWS. One
+ * comparison over all views, so the numbers compared are the same for every
+ * stage: r, g and b of each shown vertex, view by view.
+ */
 function vertexColours(what: string, seed: number, material: Material) {
   return (runner: LabRunner): Finding => {
     runner.set(GOURAUD);
@@ -111,45 +148,91 @@ function vertexColours(what: string, seed: number, material: Material) {
       const mesh = teapot(runner);
       const ps = poses(seed, 3);
       loadWithoutNormals(runner, mesh, ps);
-      let finding: Finding | null = null;
-      for (const { name, camera } of CAMERAS) {
-        runner.set({ camera });
-        finding = compareColours(runner.run(true, 'view'), runner.run(false, 'view'), mesh.positions.length / 3, ps, name);
-        if (!finding.pass) break;
+      const perObject = mesh.positions.length / 3;
+      const yours: number[] = [],
+        reference: number[] = [],
+        names: ((channel: number) => string)[] = [];
+      const counts: string[] = [];
+      for (const { name, options } of VIEWS) {
+        runner.set(options);
+        const mine = runner.run(true, 'view'),
+          theirs = runner.run(false, 'view');
+        const shown = shownVertices(theirs);
+        yours.push(...pick(mine.colors, shown));
+        reference.push(...pick(theirs.colors, shown));
+        for (const v of shown)
+          names.push(
+            (k) => `${whereIs(perObject, v)} ${'rgb'[k]} seen ${name}, ${poseText(ps[Math.floor(v / perObject)])}`,
+          );
+        counts.push(`${shown.length} seen ${name}`);
       }
-      return { ...finding!, compared: `the colour (r, g, b from 0 to 1) your view stage gave every vertex of the kept faces against the reference's, 3 teapots in seeded poses, ${what}, lit by a directional light and a point light, seen from the front and from behind` };
+      const m = compareNumbers(yours, reference, COLOUR_TOLERANCE);
+      const compared =
+        `r, g and b (0 to 1) your view stage gave every vertex of the reference's kept faces, against the reference's: 3 teapots in seeded poses, ${what}, ` +
+        `lit by a directional light and a point light; the vertices shown: ${counts.join('; ')}; ${m.count} numbers in all`;
+      return numbersFinding(compared, m, COLOUR_TOLERANCE, (i) => names[Math.floor(i / 3)](i % 3));
     });
   };
 }
 
-function compareColours(yours: Snapshot, reference: Snapshot, perObject: number, ps: Pose[], camera: string): Finding {
-  const shown = shownVertices(reference);
-  const m = compareNumbers(pick(yours.colors, shown), pick(reference.colors, shown), COLOUR_TOLERANCE);
-  return numbersFinding('', m, COLOUR_TOLERANCE, (i) => {
-    const v = shown[Math.floor(i / 3)];
-    return `${whereIs(perObject, v)} ${'rgb'[i % 3]} seen ${camera}, ${poseText(ps[Math.floor(v / perObject)])}`;
-  }, [yours.colors.length, reference.colors.length]);
-}
+// The pictures of the picture check: the lab's own, and the teapot shiny from the
+// lab's camera (highlights brighter than 1 before the cap) and from behind (the
+// lights behind most of what the eye sees).
+const PICTURES: { name: string; camera?: Options['camera']; material?: Material }[] = [
+  { name: 'as the lab shows it' },
+  { name: 'shiny', material: SHINY },
+  { name: 'shiny, from behind', camera: { eye: [-1.2, 0.8, -2.6], target: [0, 0.05, 0] }, material: SHINY },
+];
 
+/** The lab's teapot (its normals averaged from its faces) drawn to the end in each of PICTURES; the first that fails stands for all. */
 function picture(runner: LabRunner): Finding {
-  runner.set({ ...GOURAUD, ...view });
   loadWithoutNormals(runner, teapot(runner), [poseAt(scene.objects[0], 1.9)]);
-  const yours = runner.run(true, 'raster'), reference = runner.run(false, 'raster');
-  const compared = "the lab's teapot (its normals averaged from its faces), Gouraud shaded: the picture drawn to the end after your view stage against the reference's";
-  return shadedPictureFinding(compared, yours.width, yours.height, yours.pixels, reference.pixels, 1, 12);
+  const findings = PICTURES.map(({ name, camera, material }) => {
+    runner.set({ ...GOURAUD, ...view, ...(camera && { camera }) });
+    return withMaterial(runner, material ?? {}, () => {
+      const yours = runner.run(true, 'raster'),
+        reference = runner.run(false, 'raster');
+      return {
+        name,
+        finding: closePicturesFinding('', yours.width, yours.height, yours.pixels, reference.pixels, 1, 12),
+      };
+    });
+  });
+  return firstFailing(
+    `the lab's teapot (its normals averaged from its faces), Gouraud shaded, ${PICTURES.map((p) => p.name).join('; ')}: each picture drawn to the end after your view stage against the reference's`,
+    findings,
+  );
 }
 
 const checks: Check[] = [
   { id: 'vertex-normals', title: 'Vertex normals from the faces', run: vertexNormals },
-  { id: 'diffuse', title: 'Ambient and diffuse light', run: vertexColours('with no specular highlight (ks = 0)', 802, { specular: 0 }) },
-  { id: 'specular', title: 'Specular highlights', run: vertexColours('shiny (ka 0.05, kd 0.4, ks 0.9, n 12)', 803, { ambient: 0.05, diffuse: 0.4, specular: 0.9, shininess: 12 }) },
+  {
+    id: 'diffuse',
+    title: 'Ambient and diffuse light',
+    run: vertexColours('with no specular highlight (ks = 0)', 802, { specular: 0 }),
+  },
+  {
+    id: 'specular',
+    title: 'Specular highlights',
+    run: vertexColours(
+      `shiny (ka ${SHINY.ambient}, kd ${SHINY.diffuse}, ks ${SHINY.specular}, n ${SHINY.shininess})`,
+      803,
+      SHINY,
+    ),
+  },
   { id: 'picture', title: 'The picture', run: picture },
 ];
 
-export const lab: LabChecks = {
+export default defineLab({
   number: 8,
+  title: 'Gouraud shading',
+  paper: 'A8',
+  summary:
+    'The view stage lights every vertex: normals averaged from the faces, the Phong model; the colours blended across each face.',
+  scene,
+  view,
   stages: ['view'],
   // The normals the object and world stages turned are half the answer: the checks give the stage zeros in their place.
   hide: (frame) => frame.normals.fill(0),
   checks,
-};
+});

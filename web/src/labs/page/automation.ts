@@ -2,12 +2,11 @@
 // grader (scripts/grade.mjs). grade() runs the same checks the Check button runs,
 // on a submission's text, and returns what a report needs: every check's result,
 // its pictures as PNG files (data URLs), and the score.
-import type { CheckResult, Picture } from '../../engine/lab-check';
-import type { CameraOptions } from '../../engine/protocol';
-import type { StageResult } from '../../panel/host';
-import { BUILT, labKey } from '../catalog';
+import type { CheckResult, Picture } from '../lab-check';
+import type { CameraOptions } from '../../engine/options';
+import type { StageResult } from '../../engine/stage-host';
+import { BUILT } from '../catalog';
 import type { LabChecker } from '../checker';
-import { LAB_CHECKS } from '../checks';
 import { readSubmission } from '../submission';
 
 export interface GradedCheck extends Omit<CheckResult, 'picture'> {
@@ -52,11 +51,15 @@ declare global {
   }
 }
 
-export function installLabAutomation(ready: Promise<void>, checker: LabChecker, page: LabPageControls | null): EaselLabs {
+export function installLabAutomation(
+  ready: Promise<void>,
+  checker: LabChecker,
+  page: LabPageControls | null,
+): EaselLabs {
   const api: EaselLabs = {
     ready,
     page,
-    labs: () => BUILT.map((l) => ({ number: l.number, key: labKey(l), title: l.title })),
+    labs: () => BUILT.map((l) => ({ number: l.number, key: l.key, title: l.title })),
     checks: (lab) => checksOf(lab).map(({ id, title }) => ({ id, title })),
     grade: (lab, submission) => grade(checker, lab, submission),
   };
@@ -71,25 +74,39 @@ function builtLab(number: number) {
 }
 
 function checksOf(number: number) {
-  builtLab(number);
-  return LAB_CHECKS.get(number)!.checks;
+  return builtLab(number).checks;
 }
 
 async function grade(checker: LabChecker, number: number, text: string): Promise<GradeReport> {
   const lab = builtLab(number);
   if (typeof text !== 'string') throw new Error('grade: the submission must be text');
-  const submission = readSubmission(text, { stages: lab.stages, key: labKey(lab) });
-  if (!submission.ok) return { lab: number, ok: false, error: submission.error, notes: [], checks: [], passed: 0, total: 0, score: 0 };
+  const submission = readSubmission(text, { stages: lab.stages, key: lab.key });
+  if (!submission.ok)
+    return { lab: number, ok: false, error: submission.error, notes: [], checks: [], passed: 0, total: 0, score: 0 };
   const results = await checker.check(number, submission.code);
   const passed = results.filter((r) => r.pass).length;
   return {
-    lab: number, ok: true, notes: submission.notes,
-    checks: results.map(graded), passed, total: results.length, score: results.length ? passed / results.length : 0,
+    lab: number,
+    ok: true,
+    notes: submission.notes,
+    checks: results.map(graded),
+    passed,
+    total: results.length,
+    score: results.length ? passed / results.length : 0,
   };
 }
 
 function graded({ picture, ...result }: CheckResult): GradedCheck {
-  return picture ? { ...result, figures: { yours: png(picture, picture.yours), reference: png(picture, picture.reference), diff: png(picture, picture.diff) } } : result;
+  return picture
+    ? {
+        ...result,
+        figures: {
+          yours: png(picture, picture.yours),
+          reference: png(picture, picture.reference),
+          diff: png(picture, picture.diff),
+        },
+      }
+    : result;
 }
 
 function png(p: Picture, rgba: Uint8ClampedArray): string {

@@ -4,21 +4,21 @@
 // for run the reference unless the student switches theirs in. The checks run in
 // a thread of their own (checker.ts), on demand and after every Run that
 // compiled, and what passes is saved beside the code.
-import type { CheckResult } from '../../engine/lab-check';
-import { Presenter } from '../../engine/present';
-import { Renderer } from '../../engine/renderer';
-import { studentHost } from '../../engine/student-host';
+import type { CheckResult } from '../lab-check';
+import { Presenter } from '../../engine/page/present';
+import { Renderer } from '../../engine/page/renderer';
+import { studentHost } from '../../engine/page/student-host';
 import { HELPERS } from '../../panel/helpers-starter';
-import { SWAPPABLE, type StageHost, type SwappableStage } from '../../panel/host';
-import type { LabScene } from '../../engine/lab-scene';
-import type { CameraOptions } from '../../engine/protocol';
+import type { StageHost } from '../../engine/stage-host';
+import { STAGES, type StageName } from '../../engine/core';
+import { LAB_BACKGROUND, type LabScene } from '../../engine/lab-scene';
+import type { CameraOptions } from '../../engine/options';
 import type { PanelHandle } from '../../panel/panel';
 import { h } from '../../ui/dom';
 import { OrbitControls } from '../../ui/orbit-controls';
-import { StatsOverlay } from '../../ui/overlay';
-import { labKey, type BuiltLab } from '../catalog';
+import { FrameBar } from '../../ui/frame-bar';
+import type { BuiltLab } from '../catalog';
 import type { LabChecker } from '../checker';
-import { LAB_CHECKS } from '../checks';
 import { loadProgress, progressOf, saveProgress } from '../progress';
 import type { LabPageControls } from './automation';
 import { renderInstructions } from './markdown';
@@ -26,20 +26,27 @@ import { turnByStudent } from './student-orbit';
 import { ShapesInPicture } from './student-shapes';
 import { CheckList } from './results';
 
-const FIGURES = import.meta.glob('../*/figures/*.svg', { query: '?url', import: 'default', eager: true }) as Record<string, string>;
+const FIGURES = import.meta.glob('../*/figures/*.svg', { query: '?url', import: 'default', eager: true }) as Record<
+  string,
+  string
+>;
 const SIZE = { width: 640, height: 400 };
 
 export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChecker): Promise<LabPageControls> {
-  const key = labKey(lab);
+  const key = lab.key;
   const panelModule = import('../../panel/panel');
   const renderer = new Renderer();
   const canvas = h('canvas', { id: 'view', tabindex: 0, 'aria-label': `The lab's scene; drag to turn the camera` });
   const presenter = new Presenter(canvas, renderer);
-  const info = await renderer.init(new URL('wasm/', document.baseURI).href, document.baseURI, self.crossOriginIsolated === true);
+  const info = await renderer.init(
+    new URL('wasm/', document.baseURI).href,
+    document.baseURI,
+    self.crossOriginIsolated === true,
+  );
   presenter.path = info.path;
 
-  const overlay = new StatsOverlay();
-  presenter.onPresent((frame, ms, time) => overlay.add(frame, ms, time));
+  const frameBar = new FrameBar();
+  presenter.onPresent((frame, _ms, time) => frameBar.add(frame, time));
   const orbit = new OrbitControls(canvas);
   orbit.onChange = (camera) => void renderer.set({ camera });
   /** A scene in the picture, the camera fitted to it (the view R goes back to), or put where the lab says. */
@@ -52,9 +59,9 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     await renderer.set({ camera: orbit.camera() });
   };
   await showScene(lab.scene, lab.view.camera);
-  await renderer.set({ ...SIZE, background: [20, 23, 29], ...lab.view });
+  await renderer.set({ ...SIZE, background: LAB_BACKGROUND, ...lab.view });
 
-  const checks = new CheckList(LAB_CHECKS.get(lab.number)!.checks, loadProgress(window.localStorage, key), () => void runChecks());
+  const checks = new CheckList(lab.checks, loadProgress(window.localStorage, key), () => void runChecks());
   const text = h('article', { class: 'lab-text', id: 'lab-text' });
   text.innerHTML = renderInstructions(lab.instructions, (name) => FIGURES[`../${key}/figures/${name}`]);
   // What the picture shows of the student's own functions, and why not where it does not.
@@ -62,21 +69,38 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   const say = (text: string): void => {
     if (note) note.textContent = text;
   };
-  const picture = h('div', { class: 'lab-picture' }, h('div', { class: 'frame' }, canvas, overlay.element), note);
+  const picture = h('div', { class: 'lab-picture' }, frameBar.element, h('div', { class: 'frame' }, canvas), note);
   if (lab.drag) turnByStudent(orbit, renderer, lab.drag, say);
   const host = studentHost(renderer, presenter);
   const shapes = lab.shapes
-    ? new ShapesInPicture(lab.shapes, { renderer, host, say, base: lab.scene.shape, show: showScene, back: () => showScene(lab.scene, lab.view.camera) })
+    ? new ShapesInPicture(lab.shapes, {
+        renderer,
+        host,
+        say,
+        base: lab.scene.shape,
+        show: showScene,
+        back: () => showScene(lab.scene, lab.view.camera),
+      })
     : null;
   const refreshPicture = () => shapes?.refresh();
   refreshPicture();
   host.on((event) => event.type !== 'profile' && refreshPicture());
   const codeSlot = h('div', { class: 'lab-code' });
   root.append(
-    h('div', { class: 'lab-page' },
-      h('header', { class: 'lab-bar' }, h('a', { href: './labs.html', class: 'lab-back' }, '← All labs'),
-        h('h1', {}, `Lab ${lab.number} · ${lab.title}`), lab.paper ? h('span', { class: 'lab-paper' }, `the paper's ${lab.paper}`) : null),
-      text, h('section', { class: 'lab-work' }, picture, checks.element), codeSlot),
+    h(
+      'div',
+      { class: 'lab-page' },
+      h(
+        'header',
+        { class: 'lab-bar' },
+        h('a', { href: './labs.html', class: 'lab-back' }, '← All labs'),
+        h('h1', {}, `Lab ${lab.number} · ${lab.title}`),
+        lab.paper ? h('span', { class: 'lab-paper' }, `the paper's ${lab.paper}`) : null,
+      ),
+      text,
+      h('section', { class: 'lab-work' }, picture, checks.element),
+      codeSlot,
+    ),
   );
 
   let panel: PanelHandle | null = null;
@@ -113,7 +137,11 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     void runChecks().catch(() => {});
   };
   const starters = { helpers: HELPERS, ...referenceTabs(lab), ...lab.starters };
-  panel = mountPanel(codeSlot, checkAfterRun(host, afterRun, refreshPicture), { lab: key, tab: lab.stages[0], starters });
+  panel = mountPanel(codeSlot, checkAfterRun(host, afterRun, refreshPicture), {
+    lab: key,
+    tab: lab.stages[0],
+    starters,
+  });
   return {
     setCode: (stage, source) => panel!.setCode(stage as (typeof lab.stages)[number], source),
     check: runChecks,
@@ -124,14 +152,19 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
 /** What the tabs of the stages a lab does not ask for start with: no code (the demo's
  * starters would hand over other labs' answers), only how to switch in one's own.
  * The lab's own starters take the place of theirs. */
-function referenceTabs(lab: BuiltLab): Record<SwappableStage, string> {
-  return Object.fromEntries(SWAPPABLE.map((stage) => [stage, [
-    `// Lab ${lab.number} runs the reference ${stage} stage: there is nothing to write here.`,
-    '//',
-    `// To run your own ${stage} stage from an earlier lab instead, paste it here`,
-    '// and press Run; Stop puts the reference back.',
-    '',
-  ].join('\n')])) as Record<SwappableStage, string>;
+function referenceTabs(lab: BuiltLab): Record<StageName, string> {
+  return Object.fromEntries(
+    STAGES.map((stage) => [
+      stage,
+      [
+        `// Lab ${lab.number} runs the reference ${stage} stage: there is nothing to write here.`,
+        '//',
+        `// To run your own ${stage} stage from an earlier lab instead, paste it here`,
+        '// and press Run; Stop puts the reference back.',
+        '',
+      ].join('\n'),
+    ]),
+  ) as Record<StageName, string>;
 }
 
 /** The host the panel runs code through, with the checks after every Run that compiled. */

@@ -5,7 +5,8 @@ import 'katex/dist/katex.min.css';
 import katex from 'katex';
 import { Marked, type TokenizerAndRendererExtension } from 'marked';
 
-const tex = (text: string, displayMode: boolean) => katex.renderToString(text, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
+const tex = (text: string, displayMode: boolean) =>
+  katex.renderToString(text, { displayMode, throwOnError: false, output: 'htmlAndMathml' });
 
 const blockMath: TokenizerAndRendererExtension = {
   name: 'blockMath',
@@ -34,7 +35,8 @@ export function renderInstructions(markdown: string, figure: (name: string) => s
   const marked = new Marked({ extensions: [blockMath, inlineMath] });
   marked.use({
     walkTokens(token) {
-      if (token.type === 'image' && token.href.startsWith('figures/')) token.href = figure(token.href.slice('figures/'.length)) ?? token.href;
+      if (token.type === 'image' && token.href.startsWith('figures/'))
+        token.href = figure(token.href.slice('figures/'.length)) ?? token.href;
     },
   });
   return marked.parse(markdown, { async: false });

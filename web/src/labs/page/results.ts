@@ -1,7 +1,7 @@
 // The checks of a lab as the page lists them: pass or fail, what each compared,
 // its numbers, and for a picture check the student's picture, the reference's and
 // where they differ.
-import type { CheckResult, Picture } from '../../engine/lab-check';
+import type { CheckResult, Picture } from '../lab-check';
 import { h } from '../../ui/dom';
 import type { Progress } from '../progress';
 
@@ -18,10 +18,18 @@ export class CheckList {
   constructor(titles: readonly { id: string; title: string }[], saved: Progress | null, onCheck: () => void) {
     this.button = h('button', { type: 'button', class: 'code-button primary', id: 'lab-check' }, 'Check');
     this.button.addEventListener('click', onCheck);
-    this.summary = h('span', { class: 'lab-checks-summary', id: 'lab-checks-summary', 'aria-live': 'polite' }, 'Not checked yet: press Check, or Run your code.');
+    this.summary = h(
+      'span',
+      { class: 'lab-checks-summary', id: 'lab-checks-summary', 'aria-live': 'polite' },
+      'Not checked yet: press Check, or Run your code.',
+    );
     this.list = h('ol', { class: 'lab-check-list', id: 'lab-check-list' });
-    this.element = h('section', { class: 'lab-checks', 'aria-label': 'Checks' },
-      h('header', {}, h('h2', {}, 'Checks'), this.summary, this.button), this.list);
+    this.element = h(
+      'section',
+      { class: 'lab-checks', 'aria-label': 'Checks' },
+      h('header', {}, h('h2', {}, 'Checks'), this.summary, this.button),
+      this.list,
+    );
     this.show(titles.map((t) => ({ ...t, pass: saved?.checks[t.id] ?? null })));
     if (saved) {
       const when = new Date(saved.at).toLocaleString('en-GB', { dateStyle: 'medium', timeStyle: 'short' });
@@ -40,7 +48,10 @@ export class CheckList {
     this.button.disabled = false;
     this.button.textContent = 'Check';
     const passed = results.filter((r) => r.pass).length;
-    this.summary.textContent = passed === results.length ? `All ${passed} checks pass: this lab is done.` : `${passed} of ${results.length} checks pass.`;
+    this.summary.textContent =
+      passed === results.length
+        ? `All ${passed} checks pass: this lab is done.`
+        : `${passed} of ${results.length} checks pass.`;
     this.summary.dataset.done = String(passed === results.length);
     this.show(results);
   }
@@ -56,13 +67,19 @@ export class CheckList {
       ...rows.map((r) => {
         const state = r.pass === null ? 'pending' : r.pass ? 'pass' : 'fail';
         const mark = r.pass === null ? '·' : r.pass ? '✓' : '✗';
-        return h('li', { class: `lab-check ${state}`, 'data-check': r.id },
+        return h(
+          'li',
+          { class: `lab-check ${state}`, 'data-check': r.id },
           h('span', { class: 'lab-check-mark', 'aria-label': state }, mark),
-          h('div', { class: 'lab-check-body' },
+          h(
+            'div',
+            { class: 'lab-check-body' },
             h('h3', {}, r.title, h('code', {}, r.id)),
             r.compared ? h('p', { class: 'lab-check-compared' }, `Compared ${r.compared}.`) : null,
             r.detail ? h('p', { class: 'lab-check-detail' }, r.detail) : null,
-            r.picture ? pictures(r.picture) : null));
+            r.picture ? pictures(r.picture) : null,
+          ),
+        );
       }),
     );
   }
@@ -74,5 +91,11 @@ function pictures(p: Picture): HTMLElement {
     canvas.getContext('2d')!.putImageData(new ImageData(new Uint8ClampedArray(rgba), p.width, p.height), 0, 0);
     return h('figure', {}, canvas, h('figcaption', {}, label));
   };
-  return h('div', { class: 'lab-check-pictures' }, figure('Yours', p.yours), figure('Reference', p.reference), figure('Differences', p.diff));
+  return h(
+    'div',
+    { class: 'lab-check-pictures' },
+    figure('Yours', p.yours),
+    figure('Reference', p.reference),
+    figure('Differences', p.diff),
+  );
 }

@@ -6,7 +6,7 @@
 // up into the next. Where theirs is not running, throws, or returns no camera, the
 // page's own orbit turns the camera, and the note under the picture says why.
 import type { StageName } from '../../engine/core';
-import type { Renderer } from '../../engine/renderer';
+import type { Renderer } from '../../engine/page/renderer';
 import type { OrbitControls } from '../../ui/orbit-controls';
 import { cameraOf } from '../05-perspective-and-cameras/camera-checks';
 import { callStudent } from './student-call';
@@ -27,10 +27,16 @@ function noteText(n: DragNote, drag: StudentDrag): string {
 }
 
 /** From now on a drag of the picture goes through the student's function; `say` tells the page whose orbit turned it. */
-export function turnByStudent(orbit: OrbitControls, renderer: Renderer, drag: StudentDrag, say: (text: string) => void): void {
+export function turnByStudent(
+  orbit: OrbitControls,
+  renderer: Renderer,
+  drag: StudentDrag,
+  say: (text: string) => void,
+): void {
   const note = (n: DragNote) => say(noteText(n, drag));
   note({ by: 'page' });
-  let dx = 0, dy = 0;
+  let dx = 0,
+    dy = 0;
   let busy = false;
   const send = async (): Promise<void> => {
     busy = true;
@@ -44,7 +50,10 @@ export function turnByStudent(orbit: OrbitControls, renderer: Renderer, drag: St
         orbit.setCamera({ ...now, ...turned.value });
         note({ by: 'yours' });
         await renderer.set({ camera: { ...orbit.camera(), ...turned.value } }).catch((error: unknown) =>
-          note({ by: 'page', problem: `the camera your ${drag.name}() returned was refused: ${error instanceof Error ? error.message : String(error)}` }),
+          note({
+            by: 'page',
+            problem: `the camera your ${drag.name}() returned was refused: ${error instanceof Error ? error.message : String(error)}`,
+          }),
         );
       } else {
         orbit.dragTurn(...move);

@@ -6,9 +6,9 @@
 // lab's own scene and the note under it says why.
 import type { MeshInput, StageName } from '../../engine/core';
 import type { LabScene } from '../../engine/lab-scene';
-import type { CameraOptions } from '../../engine/protocol';
-import type { Renderer } from '../../engine/renderer';
-import type { StageHost, SwappableStage } from '../../panel/host';
+import type { CameraOptions } from '../../engine/options';
+import type { Renderer } from '../../engine/page/renderer';
+import type { StageHost } from '../../engine/stage-host';
 import { asMesh, type Mesh } from '../02-shapes/shape-checks';
 import { callStudent } from './student-call';
 
@@ -41,7 +41,10 @@ export class ShapesInPicture {
   private showing = false;
   private done = Promise.resolve();
 
-  constructor(private readonly shapes: StudentShapes, private readonly parts: PictureParts) {}
+  constructor(
+    private readonly shapes: StudentShapes,
+    private readonly parts: PictureParts,
+  ) {}
 
   /** Shows the student's shapes if their stage runs and makes every one, the lab's scene if not (one refresh after another). */
   refresh(): void {
@@ -51,20 +54,28 @@ export class ShapesInPicture {
   private async show(): Promise<void> {
     const { renderer, host, say, base } = this.parts;
     const { stage, calls } = this.shapes;
-    const made = host.active().includes(stage as SwappableStage) ? await studentShapesScene(renderer, this.shapes, base) : null;
+    const made = host.active().includes(stage as StageName)
+      ? await studentShapesScene(renderer, this.shapes, base)
+      : null;
     let problem = typeof made === 'string' ? made : null;
     if (made && typeof made !== 'string') {
       try {
         await this.parts.show(made, this.shapes.camera);
         this.showing = true;
-        return say(`The picture shows your shapes, turning: ${calls.map((c) => `${c.name}(${c.args.join(', ')})`).join(', ')}.`);
+        return say(
+          `The picture shows your shapes, turning: ${calls.map((c) => `${c.name}(${c.args.join(', ')})`).join(', ')}.`,
+        );
       } catch (error) {
         problem = `the pipeline refused them: ${error instanceof Error ? error.message : String(error)}`;
       }
     }
     if (this.showing) await this.parts.back();
     this.showing = false;
-    say(problem ? `The picture shows the lab's ${base}, because ${problem}.` : `The picture shows the lab's ${base}; your shapes take its place once your ${stage} stage runs.`);
+    say(
+      problem
+        ? `The picture shows the lab's ${base}, because ${problem}.`
+        : `The picture shows the lab's ${base}; your shapes take its place once your ${stage} stage runs.`,
+    );
   }
 }
 
@@ -72,7 +83,9 @@ export class ShapesInPicture {
 async function studentShapesScene(renderer: Renderer, shapes: StudentShapes, base: string): Promise<LabScene | string> {
   const meshes: Mesh[] = [];
   for (const { name, args } of shapes.calls) {
-    const made = await callStudent(renderer, shapes.stage, name, args, (value) => asMesh(value, `${name}(${args.join(', ')})`));
+    const made = await callStudent(renderer, shapes.stage, name, args, (value) =>
+      asMesh(value, `${name}(${args.join(', ')})`),
+    );
     if (!('value' in made)) return made.problem ?? `your code exports no function ${name}`;
     meshes.push(made.value);
   }
@@ -82,11 +95,14 @@ async function studentShapesScene(renderer: Renderer, shapes: StudentShapes, bas
 /** The meshes in one, the k-th at a corner of a square round the origin (two by two). */
 function onTurntable(meshes: Mesh[]): MeshInput {
   const vertices = meshes.reduce((n, m) => n + m.positions.length / 3, 0);
-  const positions = new Float32Array(3 * vertices), normals = new Float32Array(3 * vertices);
+  const positions = new Float32Array(3 * vertices),
+    normals = new Float32Array(3 * vertices);
   const indices = new Uint32Array(meshes.reduce((n, m) => n + m.indices.length, 0));
-  let v = 0, t = 0;
+  let v = 0,
+    t = 0;
   meshes.forEach((m, k) => {
-    const x = k % 2 ? SPACING : -SPACING, z = k < 2 ? SPACING : -SPACING;
+    const x = k % 2 ? SPACING : -SPACING,
+      z = k < 2 ? SPACING : -SPACING;
     for (let i = 0; i < m.positions.length; i += 3) {
       positions[3 * v + i] = m.positions[i] + x;
       positions[3 * v + i + 1] = m.positions[i + 1];

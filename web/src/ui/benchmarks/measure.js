@@ -5,10 +5,64 @@
 // Self-contained on purpose: Node hands it to the page as source
 // (page.evaluate(measureRow, spec)) and the Benchmarks view calls it directly, so it
 // uses nothing but window.easel and what it defines inside itself.
+// @ts-check
 
 /**
- * @param {import('./measure').RowSpec} spec
- * @returns {Promise<import('./measure').Row>}
+ * The error of a picture: the share of pixels whose coverage differs, the largest
+ * and the mean absolute colour difference (0 to 255 per channel), and the PSNR in dB
+ * (Infinity for equal pictures; null once written as JSON, which has no infinity).
+ * @typedef {object} PictureError
+ * @property {number} coverage
+ * @property {number} maxDiff
+ * @property {number} meanDiff
+ * @property {number | null} psnr
+ */
+
+/**
+ * One row to measure (plan.js makes them).
+ * @typedef {object} RowSpec
+ * @property {string} model
+ * @property {number} [tessellation] The teapot at this tessellation, made by the module and loaded as a mesh.
+ * @property {boolean} load Load the model first (the first row of each model).
+ * @property {string} mode
+ * @property {string} renderer `easel:<variant>`, `canvas2d` or `webgl2`.
+ * @property {number} width
+ * @property {number} height
+ * @property {number[]} background
+ * @property {number} budgetMs Frames: enough to fill the budget, within min and max, after a probe run.
+ * @property {number} minFrames
+ * @property {number} maxFrames
+ * @property {number} probeFrames
+ * @property {boolean} error Measure against the exact reference (never in wireframe, which has none).
+ * @property {boolean} versusWebgl2
+ */
+
+/**
+ * One measured row, as latest.json holds it: the issue's fields, then extras.
+ * @typedef {object} Row
+ * @property {string} model
+ * @property {number} triangles
+ * @property {string} mode
+ * @property {string} renderer
+ * @property {number} medianMs
+ * @property {number} p95Ms
+ * @property {number} fps
+ * @property {Record<string, number>} stages
+ * @property {PictureError | null} error
+ * @property {number} heapBytes
+ * @property {number | null} depthOrder Pixels both pictures cover where this one kept a triangle the reference hides.
+ * @property {PictureError | null} versusWebgl2
+ * @property {string[]} streams
+ * @property {number} streamBytes What the list, the frame's streams and the framebuffers hold, in bytes.
+ * @property {number} trianglesDrawn
+ * @property {number} frames
+ * @property {number} renderMs
+ * @property {number} [tessellation]
+ */
+
+/**
+ * @param {RowSpec} spec
+ * @returns {Promise<Row>}
  */
 export async function measureRow(spec) {
   const easel = window.easel;
@@ -17,9 +71,18 @@ export async function measureRow(spec) {
   // reference's (wasm/src/reference/error.cpp): a pixel is covered when it is not
   // the background colour, and `coverage` is the share of pixels covered in exactly
   // one of the two; the colour figures are over r, g and b of every pixel.
+  /**
+   * @param {Uint8ClampedArray} a
+   * @param {Uint8ClampedArray} b
+   * @param {number[]} background
+   * @returns {PictureError}
+   */
   function pictureError(a, b, background) {
     const [r, g, bl] = background;
-    let coverageDiffers = 0, worst = 0, sum = 0, sumSquares = 0;
+    let coverageDiffers = 0,
+      worst = 0,
+      sum = 0,
+      sumSquares = 0;
     for (let i = 0; i < a.length; i += 4) {
       const mine = a[i] !== r || a[i + 1] !== g || a[i + 2] !== bl;
       const theirs = b[i] !== r || b[i + 1] !== g || b[i + 2] !== bl;
@@ -42,10 +105,12 @@ export async function measureRow(spec) {
   }
 
   const raster = spec.renderer.replace(/^easel:/, '');
+  /** @type {import('../../engine/options.js').Options} */
   const options = {
     width: spec.width,
     height: spec.height,
-    shading: spec.mode,
+    // A plan's mode is a shading name; set() checks it and throws on any other.
+    shading: /** @type {import('../../engine/options.js').Shading} */ (spec.mode),
     raster,
     zbuffer: true,
     cull: true,
@@ -71,7 +136,9 @@ export async function measureRow(spec) {
   await easel.frame();
   // A short run first, to pick a frame count that fills the time budget.
   const probe = await easel.bench(spec.probeFrames);
-  const frames = Math.round(Math.min(spec.maxFrames, Math.max(spec.minFrames, spec.budgetMs / Math.max(probe.medianMs, 0.01))));
+  const frames = Math.round(
+    Math.min(spec.maxFrames, Math.max(spec.minFrames, spec.budgetMs / Math.max(probe.medianMs, 0.01))),
+  );
   const timing = await easel.bench(frames);
   const stats = easel.stats();
   const measured = spec.error && spec.mode !== 'wireframe' ? await easel.error() : null;
@@ -85,7 +152,12 @@ export async function measureRow(spec) {
     p95Ms: timing.p95Ms,
     fps: timing.fps,
     stages: timing.stages,
-    error: measured && { coverage: measured.coverage, maxDiff: measured.maxDiff, meanDiff: measured.meanDiff, psnr: measured.psnr },
+    error: measured && {
+      coverage: measured.coverage,
+      maxDiff: measured.maxDiff,
+      meanDiff: measured.meanDiff,
+      psnr: measured.psnr,
+    },
     heapBytes: stats.heapBytes,
     depthOrder: measured && measured.depthOrder >= 0 ? measured.depthOrder : null, // -1: the renderer cannot say
     versusWebgl2: versus,

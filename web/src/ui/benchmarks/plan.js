@@ -1,19 +1,43 @@
 // What the benchmark measures: which models, in which modes, with which renderers,
 // and for how long. The same plans drive `npm run bench` (full or --quick) and the
 // Benchmarks view's live run in a visitor's browser.
+// @ts-check
 
+/**
+ * One model of a plan, and the modes it is measured in.
+ * @typedef {object} PlanModel
+ * @property {string} model
+ * @property {number} [tessellation]
+ * @property {string[]} modes
+ */
+
+/**
+ * @typedef {object} Plan
+ * @property {{ budgetMs: number, min: number, max: number, probe: number }} frames
+ * @property {string[]} [renderers] Only these renderers (of those the page offers); all when absent.
+ * @property {PlanModel[]} models
+ */
+
+/** The size of every row's picture.
+ * @type {{ width: number, height: number }} */
 export const SIZE = { width: 800, height: 600 };
 
-/** The clear colour every row asks for, so that "covered" means "not this colour". */
+/** The clear colour every row asks for, so that "covered" means "not this colour".
+ * @type {number[]} */
 export const BACKGROUND = [32, 36, 42];
 
 const MODES = ['wireframe', 'flat', 'gouraud', 'phong'];
 
-/** The teapot at other tessellations (6 is the paper's 2,256 triangles): the
- * teapot's side of "cost against work". */
-const teapots = (tessellations) => tessellations.map((n) => ({ model: `teapot-${n}`, tessellation: n, modes: ['gouraud'] }));
+/**
+ * The teapot at other tessellations (6 is the paper's 2,256 triangles): the
+ * teapot's side of "cost against work".
+ * @param {number[]} tessellations
+ * @returns {PlanModel[]}
+ */
+const teapots = (tessellations) =>
+  tessellations.map((n) => ({ model: `teapot-${n}`, tessellation: n, modes: ['gouraud'] }));
 
-/** @type {Record<string, import('./plan').Plan>} */
+/** @type {Record<'full' | 'quick' | 'tiny', Plan>} */
 export const PLANS = {
   // Every mode on the paper's models, Gouraud over the dragon ladder and the teapot
   // tessellations, every renderer throughout: under ten minutes on 2 cores.
@@ -50,28 +74,42 @@ export const PLANS = {
   },
 };
 
-/** Renderer names for the raster variants: `easel:<variant>` for the pipeline's
- * own, then the browser's Canvas 2D and WebGL2 under their names. */
+/**
+ * Renderer names for the raster variants: `easel:<variant>` for the pipeline's
+ * own, then the browser's Canvas 2D and WebGL2 under their names.
+ * @param {string[]} variants
+ * @returns {string[]}
+ */
 export function rendererNames(variants) {
   const browser = ['canvas2d', 'webgl2'];
-  return [...variants.filter((v) => !browser.includes(v)).map((v) => `easel:${v}`), ...browser.filter((v) => variants.includes(v))];
+  return [
+    ...variants.filter((v) => !browser.includes(v)).map((v) => `easel:${v}`),
+    ...browser.filter((v) => variants.includes(v)),
+  ];
 }
 
-/** The renderers of these rows, in the order they first appear. */
+/**
+ * The renderers of these rows, in the order they first appear.
+ * @param {Array<{ renderer: string }>} rows
+ * @returns {string[]}
+ */
 export const renderersOf = (rows) => [...new Set(rows.map((r) => r.renderer))];
 
 /**
  * The plan as rows to measure, in order, each loading its model when it is the
  * first of it. Models this deployment lacks are left out and named in `missing`.
- * @param {import('./plan').Plan} plan
+ * @param {Plan} plan
  * @param {{ renderers: string[], models: string[] }} available
- * @returns {{ rows: import('./measure').RowSpec[], missing: string[] }}
+ * @returns {{ rows: import('./measure.js').RowSpec[], missing: string[] }}
  */
 export function planRows(plan, available) {
-  const renderers = plan.renderers ? available.renderers.filter((r) => plan.renderers.includes(r)) : available.renderers;
+  const only = plan.renderers;
+  const renderers = only ? available.renderers.filter((r) => only.includes(r)) : available.renderers;
   const versusWebgl2 = available.renderers.includes('webgl2');
   const { budgetMs, min, max, probe } = plan.frames;
+  /** @type {import('./measure.js').RowSpec[]} */
   const rows = [];
+  /** @type {string[]} */
   const missing = [];
   for (const { model, tessellation, modes } of plan.models) {
     if (!available.models.includes(tessellation ? 'teapot' : model)) {

@@ -1,12 +1,49 @@
 // latest.md: the benchmark's results as Markdown. The paper's Table 1 beside ours,
 // speed against error for every renderer, cost against work, memory per scene,
 // then the hard cases, raster by raster.
+// @ts-check
 import { LADDER_MODE, costFits, ladderOf } from './fit.js';
 import * as f from './format.js';
 import { renderersOf } from './plan.js';
 import { SPEED_ERROR_MODE } from './plots.js';
 
-/** The paper's Table 1 (Java on a 2.6 GHz Xeon Mac), and our model for each row. */
+/** @typedef {import('./measure.js').Row} Row */
+
+/**
+ * One hard case as bench/hard-cases.mjs reports it: the invariant, whether it held
+ * (null: the renderer does not measure what the invariant needs), and the figures
+ * behind the verdict (null where JSON could not hold one: an infinite PSNR).
+ * @typedef {{
+ *   case: string,
+ *   raster: string,
+ *   invariant: string,
+ *   holds: boolean | null,
+ *   [figure: string]: number | string | boolean | null,
+ * }} HardCase
+ */
+
+/**
+ * latest.json: the issue's fields, then extras.
+ * @typedef {object} BenchResult
+ * @property {string} browser The user agent string.
+ * @property {string} [browserVersion] The browser's full version, where the benchmark could read it ("156.0.8078.73").
+ * @property {number} cores
+ * @property {string | null} [commit] The commit measured.
+ * @property {boolean | null} [dirty] Whether the tree had uncommitted changes to the commit measured.
+ * @property {number} width
+ * @property {number} height
+ * @property {Row[]} rows
+ * @property {boolean} [isolated]
+ * @property {string} [date]
+ * @property {string} [plan]
+ * @property {number} [elapsedS]
+ * @property {string[]} [missing] Models the plan names that this deployment does not have.
+ * @property {Array<{ what: string, message: string }>} [failures] What could not be measured ("teapot, gouraud, webgl2", "the hard cases"), and why.
+ * @property {HardCase[]} [hardCases]
+ */
+
+/** The paper's Table 1 (Java on a 2.6 GHz Xeon Mac), and our model for each row.
+ * @type {Array<{ name: string, triangles: number, fps: number, model: string, standIn?: string }>} */
 export const PAPER_TABLE = [
   { name: 'Teapot', triangles: 2256, fps: 42.7, model: 'teapot' },
   { name: 'X-Wing', triangles: 6124, fps: 36.5, model: 'spot', standIn: 'Spot' },
@@ -20,19 +57,40 @@ const TABLE_MODE = 'gouraud';
 const NONE = '—';
 const HALFSPACE = 'easel:halfspace'; // the exact variant: its streams are what the scene needs
 
-/** A Markdown table: a header row, the alignment row, then the rows. */
+/**
+ * A Markdown table: a header row, the alignment row, then the rows.
+ * @param {string[]} header
+ * @param {string[][]} rows
+ * @param {Array<'left' | 'right'>} [align]
+ * @returns {string}
+ */
 export function table(header, rows, align = header.map((_, i) => (i ? 'right' : 'left'))) {
+  /** @param {string[]} cells */
   const line = (cells) => `| ${cells.map((c) => String(c).replace(/\|/g, '\\|')).join(' | ')} |`;
   return [line(header), line(align.map((a) => (a === 'right' ? '---:' : '---'))), ...rows.map(line)].join('\n');
 }
 
-const find = (rows, model, mode, renderer) => rows.find((r) => r.model === model && r.mode === mode && r.renderer === renderer);
+/**
+ * The row of a model, mode and renderer, if there is one.
+ * @param {Row[]} rows
+ * @param {string} model
+ * @param {string} mode
+ * @param {string} renderer
+ */
+const find = (rows, model, mode, renderer) =>
+  rows.find((r) => r.model === model && r.mode === mode && r.renderer === renderer);
 
+/** @param {BenchResult} result */
 function heading(result) {
-  const set = result.plan === 'full' ? 'the full set (`npm run bench`)' : `the ${result.plan} set (\`npm run bench -- --${result.plan}\`)`;
+  const set =
+    result.plan === 'full'
+      ? 'the full set (`npm run bench`)'
+      : `the ${result.plan} set (\`npm run bench -- --${result.plan}\`)`;
   const when = result.date ? `${result.date.slice(0, 10)}, ` : '';
   const took = result.elapsedS ? ` in ${Math.round(result.elapsedS)} s` : '';
-  const commit = result.commit ? `, commit \`${result.commit.slice(0, 7)}\`${result.dirty ? ' with uncommitted changes' : ''}` : '';
+  const commit = result.commit
+    ? `, commit \`${result.commit.slice(0, 7)}\`${result.dirty ? ' with uncommitted changes' : ''}`
+    : '';
   return `# Speed against error
 
 Measured ${when}in ${f.browserName(result.browser, result.browserVersion)} on ${result.cores} cores at ${result.width} × ${result.height}${result.isolated ? ', cross-origin isolated' : ''}${commit}: ${set}, ${result.rows.length} rows${took}.
@@ -42,6 +100,7 @@ coverage is the share of pixels covered in one picture and not in the other; col
 The machine is shared, so figures compare within one run.`;
 }
 
+/** @param {Row[]} rows */
 function paperTable(rows) {
   const renderers = renderersOf(rows);
   const body = PAPER_TABLE.map((p) => {
@@ -60,13 +119,29 @@ Frames per second, and the triangles of each model: the paper's, and those of th
 ${table(['model', 'triangles (paper)', 'triangles (measured)', 'paper', ...renderers], body)}`;
 }
 
+/** @param {import('./measure.js').PictureError | null} e */
 function errorCells(e) {
   return e ? [f.percent(e.coverage), String(e.maxDiff), f.diff(e.meanDiff), f.psnr(e.psnr)] : [NONE, NONE, NONE, NONE];
 }
 
-const SPEED_HEADER = ['model', 'triangles', 'mode', 'fps', 'median ms', 'p95 ms', 'coverage', 'max diff', 'mean diff', 'PSNR dB', 'depth order',
-  'vs WebGL2 coverage', 'vs WebGL2 mean diff', 'vs WebGL2 PSNR dB'];
+const SPEED_HEADER = [
+  'model',
+  'triangles',
+  'mode',
+  'fps',
+  'median ms',
+  'p95 ms',
+  'coverage',
+  'max diff',
+  'mean diff',
+  'PSNR dB',
+  'depth order',
+  'vs WebGL2 coverage',
+  'vs WebGL2 mean diff',
+  'vs WebGL2 PSNR dB',
+];
 
+/** @param {Row[]} rows */
 function speedAgainstError(rows) {
   const sections = renderersOf(rows).map((renderer) => {
     const body = rows
@@ -80,11 +155,17 @@ function speedAgainstError(rows) {
         f.ms(r.p95Ms),
         ...errorCells(r.error),
         r.depthOrder === null ? NONE : f.count(r.depthOrder),
-        ...(r.versusWebgl2 ? [f.percent(r.versusWebgl2.coverage), f.diff(r.versusWebgl2.meanDiff), f.psnr(r.versusWebgl2.psnr)] : [NONE, NONE, NONE]),
+        ...(r.versusWebgl2
+          ? [f.percent(r.versusWebgl2.coverage), f.diff(r.versusWebgl2.meanDiff), f.psnr(r.versusWebgl2.psnr)]
+          : [NONE, NONE, NONE]),
       ]);
     return `### ${renderer}
 
-${table(SPEED_HEADER, body, SPEED_HEADER.map((_, i) => (i === 0 || i === 2 ? 'left' : 'right')))}`;
+${table(
+  SPEED_HEADER,
+  body,
+  SPEED_HEADER.map((_, i) => (i === 0 || i === 2 ? 'left' : 'right')),
+)}`;
   });
   return `## Speed against error, renderer by renderer
 
@@ -96,9 +177,11 @@ Depth order counts the pixels where a triangle the reference hides was kept in f
 ${sections.join('\n\n')}`;
 }
 
+/** @param {Row[]} rows */
 function costAgainstWork(rows) {
   const fits = costFits(rows);
-  if (!fits.length) return `## Cost against work\n\nNot in this run: it needs two or more models of a ladder in ${LADDER_MODE}.`;
+  if (!fits.length)
+    return `## Cost against work\n\nNot in this run: it needs two or more models of a ladder in ${LADDER_MODE}.`;
   const renderers = renderersOf(fits);
   const ladders = [...new Set(fits.map((fit) => fit.ladder))];
   const slopes = renderers.map((renderer) => [
@@ -109,12 +192,26 @@ function costAgainstWork(rows) {
     }),
   ]);
   const ladderRows = rows.filter((r) => r.mode === LADDER_MODE && ladderOf(r.model));
-  const byLadder = (a, b) => ladders.indexOf(ladderOf(a[0])) - ladders.indexOf(ladderOf(b[0])) || a[1] - b[1];
+  /** @param {string} model */
+  const rank = (model) => {
+    const ladder = ladderOf(model);
+    return ladder === null ? -1 : ladders.indexOf(ladder);
+  };
+  /**
+   * By ladder, then by triangles.
+   * @param {[string, number]} a
+   * @param {[string, number]} b
+   */
+  const byLadder = (a, b) => rank(a[0]) - rank(b[0]) || a[1] - b[1];
   const models = [...new Map(ladderRows.map((r) => [r.model, r.triangles])).entries()].sort(byLadder);
-  const times = models.map(([model, triangles]) => [model, f.count(triangles), ...renderers.map((renderer) => {
-    const row = find(ladderRows, model, LADDER_MODE, renderer);
-    return row ? f.ms(row.medianMs) : NONE;
-  })]);
+  const times = models.map(([model, triangles]) => [
+    model,
+    f.count(triangles),
+    ...renderers.map((renderer) => {
+      const row = find(ladderRows, model, LADDER_MODE, renderer);
+      return row ? f.ms(row.medianMs) : NONE;
+    }),
+  ]);
   return `## Cost against work
 
 ![Frame time against triangles](time-triangles.svg)
@@ -127,6 +224,7 @@ ${table(['renderer', ...ladders.flatMap((l) => [`${l}: µs per 1k triangles`, `$
 ${table(['model', 'triangles', ...renderers.map((r) => `${r} ms`)], times)}`;
 }
 
+/** @param {Row[]} rows */
 function memory(rows) {
   const models = [...new Set(rows.map((r) => r.model))].map((model) => {
     const mine = rows.filter((r) => r.model === model);
@@ -136,14 +234,27 @@ function memory(rows) {
   const streams = new Map();
   for (const r of rows) {
     const key = `${r.mode}|${r.streams.join(', ')}`;
-    const group = streams.get(key) ?? { mode: r.mode, streams: r.streams.join(', '), renderers: new Set(), models: new Set(), bytes: new Map() };
+    const group = streams.get(key) ?? {
+      mode: r.mode,
+      streams: r.streams.join(', '),
+      renderers: new Set(),
+      models: new Set(),
+      bytes: new Map(),
+    };
     if (r.streamBytes !== undefined && r.renderer === HALFSPACE) group.bytes.set(r.model, r.streamBytes);
     group.renderers.add(r.renderer);
     group.models.add(r.model);
     streams.set(key, group);
   }
-  const streamRows = [...streams.values()].map((g) => [g.mode, g.streams, [...g.renderers].join(', '), [...g.models].join(', ')]);
-  const sizes = [...streams.values()].flatMap((g) => [...g.bytes].map(([model, bytes]) => [model, g.mode, g.streams, f.mib2(bytes)]));
+  const streamRows = [...streams.values()].map((g) => [
+    g.mode,
+    g.streams,
+    [...g.renderers].join(', '),
+    [...g.models].join(', '),
+  ]);
+  const sizes = [...streams.values()].flatMap((g) =>
+    [...g.bytes].map(([model, bytes]) => [model, g.mode, g.streams, f.mib2(bytes)]),
+  );
   return `## Memory per scene
 
 The module's memory (\`easel.stats().heapBytes\`), which grows and never shrinks: each model is measured in a fresh page, so the first figure is the scene's own (the module starts at 64 MiB), the second what it reached with the exact reference's pictures.
@@ -156,19 +267,35 @@ ${table(['mode', 'streams', 'renderers', 'models'], streamRows, ['left', 'left',
 ${table(['model', 'mode', 'streams', 'bytes'], sizes, ['left', 'left', 'left', 'right'])}`;
 }
 
-/** A hard case's figures, "name value; ...". An infinite PSNR is null once through JSON. */
+/**
+ * A hard case's figures, "name value; ...". An infinite PSNR is null once through JSON.
+ * @param {HardCase} hardCase
+ */
 function figures(hardCase) {
+  /**
+   * @param {string} key
+   * @param {number | string | boolean | null} value
+   */
   const infinite = (key, value) => value === Infinity || (value === null && key === 'psnr');
-  const written = (key, value) => (infinite(key, value) ? '∞' : value === null ? NONE : typeof value === 'number' ? +value.toPrecision(4) : value);
+  /**
+   * @param {string} key
+   * @param {number | string | boolean | null} value
+   */
+  const written = (key, value) =>
+    infinite(key, value) ? '∞' : value === null ? NONE : typeof value === 'number' ? +value.toPrecision(4) : value;
   return Object.entries(hardCase)
     .filter(([key]) => !['case', 'raster', 'invariant', 'holds'].includes(key))
     .map(([key, value]) => `${key} ${written(key, value)}`)
     .join('; ');
 }
 
-/** A case's result: it holds, it fails, or the renderer does not measure what it needs. */
+/**
+ * A case's result: it holds, it fails, or the renderer does not measure what it needs.
+ * @param {boolean | null} holds
+ */
 const verdictWord = (holds) => (holds === null ? 'not measured' : holds ? 'holds' : '**fails**');
 
+/** @param {HardCase[] | undefined} cases */
 function hardCases(cases) {
   if (!cases?.length) return '## Hard cases\n\nNot in this run.';
   const rasters = [...new Set(cases.map((c) => c.raster))];
@@ -188,6 +315,7 @@ Each case is a scene with the invariant it must keep (a case that fails is a fin
 ${sections.join('\n\n')}`;
 }
 
+/** @param {BenchResult} result */
 function notMeasured(result) {
   const lines = [
     ...(result.missing ?? []).map((model) => `- ${model}: not in this deployment`),
@@ -196,10 +324,22 @@ function notMeasured(result) {
   return lines.length ? `## Not measured\n\n${lines.join('\n')}` : '';
 }
 
-/** The whole report. */
+/**
+ * The whole report.
+ * @param {BenchResult} result
+ * @returns {string}
+ */
 export function markdownReport(result) {
   const rows = result.rows;
-  return `${[heading(result), paperTable(rows), speedAgainstError(rows), costAgainstWork(rows), memory(rows), hardCases(result.hardCases), notMeasured(result)]
+  return `${[
+    heading(result),
+    paperTable(rows),
+    speedAgainstError(rows),
+    costAgainstWork(rows),
+    memory(rows),
+    hardCases(result.hardCases),
+    notMeasured(result),
+  ]
     .filter(Boolean)
     .join('\n\n')}\n`;
 }

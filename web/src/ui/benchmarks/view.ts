@@ -40,8 +40,13 @@ function hardCaseSummary(cases: HardCase[] | undefined): HTMLElement | null {
       const mine = cases.filter((c) => c.raster === raster);
       const measured = mine.filter((c) => c.holds !== null);
       const held = measured.filter((c) => c.holds).length;
-      const failed = measured.filter((c) => !c.holds).map((c) => c.case).join(', ');
-      const title = (failed ? `fails: ${failed}` : 'every measured case holds') + (measured.length < mine.length ? `; ${mine.length - measured.length} not measured` : '');
+      const failed = measured
+        .filter((c) => !c.holds)
+        .map((c) => c.case)
+        .join(', ');
+      const title =
+        (failed ? `fails: ${failed}` : 'every measured case holds') +
+        (measured.length < mine.length ? `; ${mine.length - measured.length} not measured` : '');
       return h('span', { class: failed ? 'chip failing' : 'chip', title }, `${raster} ${held}/${measured.length}`);
     }),
   );
@@ -51,7 +56,8 @@ function hardCaseSummary(cases: HardCase[] | undefined): HTMLElement | null {
  * commit abc1234, not in this browser · the full set, 100 rows". */
 export function provenance(result: BenchResult): string {
   const parts = [`${f.browserName(result.browser, result.browserVersion)}`, `${result.cores} cores`];
-  if (result.date) parts.push(new Date(result.date).toLocaleDateString('en-GB', { day: 'numeric', month: 'short', year: 'numeric' }));
+  if (result.date)
+    parts.push(new Date(result.date).toLocaleDateString('en-GB', { day: 'numeric', month: 'short', year: 'numeric' }));
   if (result.commit) parts.push(`commit ${result.commit.slice(0, 7)}${result.dirty ? ' with changes' : ''}`);
   const set = result.plan ? `the ${result.plan} set, ` : '';
   return `measured on ${parts.join(', ')}, not in this browser · ${set}${result.rows.length} rows`;
@@ -80,13 +86,20 @@ export class BenchmarksView {
     const close = h('button', { type: 'button', class: 'close', 'aria-label': 'Close the benchmarks' }, '×');
     close.addEventListener('click', () => this.element.close());
     const tabs = h('div', { class: 'tabs', role: 'tablist' });
-    for (const [source, label] of [['latest', 'Latest results'], ['live', 'In this browser']] as const) {
+    for (const [source, label] of [
+      ['latest', 'Latest results'],
+      ['live', 'In this browser'],
+    ] as const) {
       const tab = h('button', { type: 'button', role: 'tab', class: 'tab', id: `bench-tab-${source}` }, label);
       tab.addEventListener('click', () => this.show(source));
       this.tabs.set(source, tab);
       tabs.append(tab);
     }
-    this.runButton = h('button', { type: 'button', class: 'run', id: 'bench-run' }, `Run the ${livePlanName()} set here`);
+    this.runButton = h(
+      'button',
+      { type: 'button', class: 'run', id: 'bench-run' },
+      `Run the ${livePlanName()} set here`,
+    );
     this.runButton.addEventListener('click', () => void this.runLive());
     this.element = h(
       'dialog',
@@ -94,7 +107,12 @@ export class BenchmarksView {
       h(
         'header',
         {},
-        h('div', { class: 'title' }, h('h2', { id: 'benchmarks-title' }, 'Benchmarks'), h('p', {}, 'Speed against error: every renderer on the paper’s models, at 800 × 600')),
+        h(
+          'div',
+          { class: 'title' },
+          h('h2', { id: 'benchmarks-title' }, 'Benchmarks'),
+          h('p', {}, 'Speed against error: every renderer on the paper’s models, at 800 × 600'),
+        ),
         tabs,
         h('div', { class: 'actions' }, this.status, this.progress, this.runButton),
         close,
@@ -128,7 +146,19 @@ export class BenchmarksView {
         'div',
         { class: 'empty' },
         h('strong', {}, 'No results here yet.'),
-        h('p', {}, 'Measure on your machine with ', h('code', {}, 'npm run bench'), ' (the full set, several minutes) or ', h('code', {}, 'npm run bench -- --quick'), ' (about a minute). The results land in ', h('code', {}, 'bench/results/'), ' and, for this view, in ', h('code', {}, 'web/public/bench/'), '.'),
+        h(
+          'p',
+          {},
+          'Measure on your machine with ',
+          h('code', {}, 'npm run bench'),
+          ' (the full set, several minutes) or ',
+          h('code', {}, 'npm run bench -- --quick'),
+          ' (about a minute). The results land in ',
+          h('code', {}, 'bench/results/'),
+          ' and, for this view, in ',
+          h('code', {}, 'web/public/bench/'),
+          '.',
+        ),
         h('p', {}, 'Or measure this browser now: ', h('em', {}, 'In this browser'), ' runs the quick set here.'),
       ),
     );
@@ -136,7 +166,13 @@ export class BenchmarksView {
     this.table.show([]);
   }
 
-  private showResults(rows: Row[], caption: string, extra: HTMLElement | null, links: boolean, renderers?: string[]): void {
+  private showResults(
+    rows: Row[],
+    caption: string,
+    extra: HTMLElement | null,
+    links: boolean,
+    renderers?: string[],
+  ): void {
     this.showSummary(caption, extra);
     this.showPlots(rows, links);
     this.table.show(rows, renderers);
@@ -148,8 +184,14 @@ export class BenchmarksView {
 
   /** The two plots, with links to the benchmark's own SVG files for the latest results. */
   private showPlots(rows: Row[], links: boolean): void {
-    if (!rows.length) return this.plots.replaceChildren();
-    this.plots.replaceChildren(plot(speedErrorPlot(rows), links && 'bench/speed-error.svg'), plot(timeTrianglesPlot(rows), links && 'bench/time-triangles.svg'));
+    if (!rows.length) {
+      this.plots.replaceChildren();
+      return;
+    }
+    this.plots.replaceChildren(
+      plot(speedErrorPlot(rows), links && 'bench/speed-error.svg'),
+      plot(timeTrianglesPlot(rows), links && 'bench/time-triangles.svg'),
+    );
   }
 
   // A live run shows its rows as they arrive, and its plots fill in with them.
@@ -157,7 +199,8 @@ export class BenchmarksView {
     const live = this.live;
     if (!live) {
       const caption = `The ${livePlanName()} set, measured in this browser through window.easel: press Run. The demo behind shows each scene while it is measured, and is given back after.`;
-      return this.showResults([], caption, null, false);
+      this.showResults([], caption, null, false);
+      return;
     }
     this.showResults(live.rows, this.liveCaption(), this.liveNote(), false, live.renderers);
   }

@@ -1,2 +1,0 @@
-import type { StageFrame } from '../../web/src/engine/stage-frame';
-export default function raster(frame: StageFrame): void;
