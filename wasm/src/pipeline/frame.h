@@ -70,7 +70,7 @@ struct Frame {
   Stream<uint32_t> drawTris;  // 3 screen vertex numbers per triangle to raster, in order
   Stream<uint32_t> drawIds;   // the list triangle each drawn triangle came from
   Stream<float> lines;        // wireframe: x0 y0 z0 x1 y1 z1 per segment, clipped to the viewport (raster)
-  Stream<float> clip;         // x y z w clip coordinates per screen vertex (screen stage)
+  Stream<uint16_t> outcodes;  // the screen stage's own: clip outcodes per list vertex
 
   // Per-frame constants, set before the first stage (pipeline/camera.h).
   glm::mat4 viewMatrix{1.0f};

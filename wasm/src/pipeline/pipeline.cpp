@@ -136,7 +136,7 @@ size_t Pipeline::streamBytes() const {
   const TriangleList& l = list_;
   add(l.positions, l.normals, l.colors, l.uvs, l.tangents, l.indices);
   add(f.position, f.normal, f.color, f.uv, f.tangent, f.faceColor, f.visible, f.sortKeys);
-  add(f.screenXY, f.screenZ, f.screenInvW, f.drawTris, f.drawIds, f.lines, f.clip);
+  add(f.screenXY, f.screenZ, f.screenInvW, f.drawTris, f.drawIds, f.lines, f.outcodes);
   add(color_[0], color_[1], depth_, overdraw_);
   return n;
 }

@@ -9,8 +9,12 @@
 // screen coordinates so that the raster stage's fixed-point edge functions cannot
 // overflow. Inside the guard band the raster stage's bounding box does the rest.
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 #include <glm/gtc/type_ptr.hpp>
+
+#include "core/simd.h"
 
 #include "pipeline/raster/raster.h"
 #include "pipeline/stages.h"
@@ -26,10 +30,16 @@ enum Plane { kNear, kFar, kLeft, kRight, kBottom, kTop, kPlaneCount };
 // pushed out to the guard band (near and far are not pushed).
 constexpr uint32_t kGuardShift = 8;
 
+// A clip position (x y z w) of one vertex or four, in float or double.
+template <class T>
+struct Clip {
+  T x, y, z, w;
+};
+
 // Signed distance of clip position c from plane p of the volume
 // -g w <= x, y <= g w, -w <= z <= w: inside where it is >= 0.
-template <class T>
-T distance(const glm::vec<4, T>& c, int plane, T g) {
+template <class C, class T>
+T distance(const C& c, int plane, T g) {
   switch (plane) {
     case kNear: return c.z + c.w;
     case kFar: return c.w - c.z;
@@ -40,47 +50,111 @@ T distance(const glm::vec<4, T>& c, int plane, T g) {
   }
 }
 
-glm::vec4 clip_of(const Frame& f, uint32_t v) { return glm::make_vec4(&f.clip[4 * v]); }
-
-uint32_t outcode(const glm::vec4& c, float guard) {
-  uint32_t code = 0;
+template <class T>
+auto outcode(const Clip<T>& c, float guard) {
+  const T one = splat<T>(1), band = splat<T>(guard), zero = splat<T>(0);
+  decltype(bit_where(c.x < c.x, 0)) code{};
   for (int p = 0; p < kPlaneCount; ++p) {
-    if (distance(c, p, 1.0f) < 0) code |= 1u << p;
-    if (distance(c, p, p <= kFar ? 1.0f : guard) < 0) code |= 1u << (p + kGuardShift);
+    code |= bit_where(distance(c, p, one) < zero, 1u << p);
+    code |= bit_where(distance(c, p, p <= kFar ? one : band) < zero, 1u << (p + kGuardShift));
   }
   return code;
 }
+
+// The projection's entries, splatted across the lanes once before the vertex loop.
+template <class T>
+struct Projection {
+  T m[4][4];
+  explicit Projection(const glm::mat4& p) {
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = splat<T>(p[c][r]);
+  }
+  // P (x, y, z, 1) in glm's order of operations: (m0 x + m1 y) + (m2 z + m3).
+  Clip<T> operator()(const Vec3<T>& p) const {
+    const auto row = [&](int r) { return (m[0][r] * p.x + m[1][r] * p.y) + (m[2][r] * p.z + m[3][r]); };
+    return {row(0), row(1), row(2), row(3)};
+  }
+};
 
 // The divide and the viewport for clip position c of vertex v (w > 0); snapping
 // rounds to the nearest 1/256 pixel, as GPUs do. In float for the vertices of the
 // list: inside the guard band |x| < 2^14 pixels, so a float's 24-bit mantissa keeps
 // about 1/1000 pixel before snapping. In double for the vertices clipping makes.
-template <class T>
-void to_screen(Frame& f, uint32_t v, const glm::vec<4, T>& c) {
-  const T iw = T(1) / c.w;
-  const T x = (c.x * iw * T(0.5) + T(0.5)) * T(f.target.width);
-  const T y = (T(0.5) - c.y * iw * T(0.5)) * T(f.target.height);  // row 0 at the top
-  f.screenXY[2 * v] = int32_t(std::lrint(x * kSubpixel));
-  f.screenXY[2 * v + 1] = int32_t(std::lrint(y * kSubpixel));
-  f.screenZ[v] = float(glm::clamp(c.z * iw * T(0.5) + T(0.5), T(0), T(1)));
-  f.screenInvW[v] = float(iw);
+// A vertex with w <= 0 is never referenced by a drawn triangle (it is clipped
+// away) and gets zeros.
+//
+// The streams are written through the pointers of a ScreenStreams: written through
+// the frame, every store would make the compiler load the streams' addresses again.
+struct ScreenStreams {
+  int32_t* xy;
+  float *z, *invW;
+  float width, height;
+
+  explicit ScreenStreams(Frame& f)
+      : xy(f.screenXY.data()),
+        z(f.screenZ.data()),
+        invW(f.screenInvW.data()),
+        width(float(f.target.width)),
+        height(float(f.target.height)) {}
+
+  template <class C>
+  void set(uint32_t v, const C& c) const {
+    using T = decltype(c.w);
+    const T zero = splat<T>(0), half = splat<T>(0.5);
+    const auto front = c.w > zero;
+    const T iw = splat<T>(1) / c.w;
+    const T x = (c.x * iw * half + half) * splat<T>(width);
+    const T y = (half - c.y * iw * half) * splat<T>(height);  // row 0 at the top
+    const T depth = min_lanes(max_lanes(c.z * iw * half + half, zero), splat<T>(1));
+    const auto sx = int_lanes(nearest_lanes(x * splat<T>(kSubpixel))),
+               sy = int_lanes(nearest_lanes(y * splat<T>(kSubpixel)));
+    store(v, select_lanes(front, sx, decltype(sx){}), select_lanes(front, sy, decltype(sy){}),
+          select_lanes(front, depth, zero), select_lanes(front, iw, zero));
+  }
+
+ private:
+  template <class T>
+  void store(uint32_t v, int32_t sx, int32_t sy, T depth, T iw) const {
+    xy[2 * v] = sx;
+    xy[2 * v + 1] = sy;
+    z[v] = float(depth);
+    invW[v] = float(iw);
+  }
+  void store(uint32_t v, i4 sx, i4 sy, f4 depth, f4 iw) const {
+    const i4 pairs[2] = {__builtin_shufflevector(sx, sy, 0, 4, 1, 5), __builtin_shufflevector(sx, sy, 2, 6, 3, 7)};
+    std::memcpy(xy + 2 * v, pairs, sizeof pairs);
+    std::memcpy(z + v, &depth, sizeof depth);
+    std::memcpy(invW + v, &iw, sizeof iw);
+  }
+};
+
+inline void store_codes(uint16_t* codes, uint32_t v, uint32_t code) { codes[v] = uint16_t(code); }
+inline void store_codes(uint16_t* codes, uint32_t v, i4 code) {
+  for (int k = 0; k < 4; ++k) codes[v + k] = uint16_t(code[k]);
 }
 
-// Sizes the screen streams to the list's vertices and fills them; clipping appends.
-void list_to_screen(Frame& f) {
+// Projects the list's vertices, four at a time, sizes the screen streams to them
+// and fills them, with each vertex's outcode for the triangles that share it;
+// clipping appends.
+void list_to_screen(Frame& f, float guard) {
   const uint32_t V = f.vertexCount();
   f.screenXY.resize(2 * size_t(V));
   f.screenZ.resize(V);
   f.screenInvW.resize(V);
-  for (uint32_t v = 0; v < V; ++v) {
-    const glm::vec4 c = clip_of(f, v);
-    if (c.w > 0) {
-      to_screen(f, v, c);
-    } else {  // never referenced by a drawn triangle: clipped away
-      f.screenXY[2 * v] = f.screenXY[2 * v + 1] = 0;
-      f.screenZ[v] = f.screenInvW[v] = 0;
-    }
-  }
+  f.outcodes.resize(V);
+  const ScreenStreams screen(f);
+  const Projection<f4> four(f.projMatrix);
+  const Projection<float> one(f.projMatrix);
+  const float* position = f.position.data();
+  uint16_t* codes = f.outcodes.data();
+  for_vertices(0, V, [=](auto lanes, uint32_t v) {
+    using T = decltype(lanes);
+    Clip<T> c;
+    if constexpr (std::is_same_v<T, f4>) c = four(load3<T>(position, v));
+    else c = one(load3<T>(position, v));
+    store_codes(codes, v, outcode(c, guard));
+    screen.set(v, c);
+  });
 }
 
 // A corner of a polygon being clipped: its vertex, and its clip position in double.
@@ -106,12 +180,11 @@ uint32_t make_vertex(Frame& f, uint32_t in, uint32_t out, double t, const glm::d
   append_lerp(f.color, 3, in, out, t);
   append_lerp(f.uv, 2, in, out, t);
   append_lerp(f.tangent, 3, in, out, t);
-  for (int k = 0; k < 4; ++k) f.clip.push_back(float(c[k]));
   const uint32_t v = f.vertexCount() - 1;
   f.screenXY.resize(2 * size_t(v) + 2);
   f.screenZ.resize(v + 1);
   f.screenInvW.resize(v + 1);
-  to_screen(f, v, c);
+  ScreenStreams(f).set(v, c);
   return v;
 }
 
@@ -159,12 +232,35 @@ int clip_polygon(Frame& f, Corner* poly, int n, uint32_t planes, double guard) {
   return n;
 }
 
-void emit(Frame& f, uint32_t a, uint32_t b, uint32_t c, uint32_t id) {
-  f.drawTris.push_back(a);
-  f.drawTris.push_back(b);
-  f.drawTris.push_back(c);
-  f.drawIds.push_back(id);
-}
+// The draw list, written through pointers kept here: a vector's push_back would
+// load and store its end for every number. Sized for one triangle per visible
+// triangle; a fan that clipping makes beyond that grows it.
+class DrawList {
+ public:
+  explicit DrawList(Frame& f) : f_(f) { fit(uint32_t(f.visible.size())); }
+  ~DrawList() { fit(n_); }
+
+  void emit(uint32_t a, uint32_t b, uint32_t c, uint32_t id) {
+    if (n_ == room_) fit(2 * room_ + 16);
+    tris_[3 * n_] = a;
+    tris_[3 * n_ + 1] = b;
+    tris_[3 * n_ + 2] = c;
+    ids_[n_++] = id;
+  }
+
+ private:
+  void fit(uint32_t n) {
+    f_.drawTris.resize(3 * size_t(n));
+    f_.drawIds.resize(n);
+    tris_ = f_.drawTris.data();
+    ids_ = f_.drawIds.data();
+    room_ = n;
+  }
+
+  Frame& f_;
+  uint32_t *tris_ = nullptr, *ids_ = nullptr;
+  uint32_t n_ = 0, room_ = 0;
+};
 
 // Most triangles are emitted as they are. The few with a vertex outside the guard
 // band (or the near or far plane) are clipped in double, from clip positions worked
@@ -173,22 +269,21 @@ void emit(Frame& f, uint32_t a, uint32_t b, uint32_t c, uint32_t id) {
 // would come on screen moved by as much.
 void clip_triangles(Frame& f, const glm::dmat4& proj, float guard) {
   const uint32_t* idx = f.list->indices.data();
-  f.drawTris.clear();
-  f.drawIds.clear();
+  const uint16_t* code = f.outcodes.data();
+  DrawList draw(f);
   for (uint32_t t : f.visible) {
     const uint32_t v[3] = {idx[3 * t], idx[3 * t + 1], idx[3 * t + 2]};
-    const uint32_t c0 = outcode(clip_of(f, v[0]), guard), c1 = outcode(clip_of(f, v[1]), guard),
-                   c2 = outcode(clip_of(f, v[2]), guard);
+    const uint32_t c0 = code[v[0]], c1 = code[v[1]], c2 = code[v[2]];
     if (c0 & c1 & c2 & 0x3f) continue;  // wholly outside one plane of the view volume
     const uint32_t crossing = ((c0 | c1 | c2) >> kGuardShift) & 0x3f;
     if (!crossing) {
-      emit(f, v[0], v[1], v[2], t);
+      draw.emit(v[0], v[1], v[2], t);
       continue;
     }
     Corner poly[kMaxPolygon];  // f.position grows as clipping makes vertices: read it afresh
     for (int i = 0; i < 3; ++i) poly[i] = {v[i], proj * glm::dvec4(glm::make_vec3(&f.position[3 * v[i]]), 1.0)};
     const int n = clip_polygon(f, poly, 3, crossing, guard);
-    for (int i = 1; i + 1 < n; ++i) emit(f, poly[0].v, poly[i].v, poly[i + 1].v, t);  // a fan
+    for (int i = 1; i + 1 < n; ++i) draw.emit(poly[0].v, poly[i].v, poly[i + 1].v, t);  // a fan
   }
 }
 
@@ -196,18 +291,9 @@ void clip_triangles(Frame& f, const glm::dmat4& proj, float guard) {
 
 void stage_screen(Frame& f) {
   const float W = float(f.target.width), H = float(f.target.height);
-  const uint32_t V = f.vertexCount();
-  f.clip.resize(4 * size_t(V));
-  for (uint32_t v = 0; v < V; ++v) {
-    glm::vec4 c = f.projMatrix * glm::vec4(f.position[3 * v], f.position[3 * v + 1], f.position[3 * v + 2], 1.0f);
-    f.clip[4 * v] = c.x;
-    f.clip[4 * v + 1] = c.y;
-    f.clip[4 * v + 2] = c.z;
-    f.clip[4 * v + 3] = c.w;
-  }
-  list_to_screen(f);
   // The guard band as a multiple of w: screen x stays within W/2 + guard * W/2.
   const float guard = float(kGuardBandPixels) / std::max(W, H);
+  list_to_screen(f, guard);
   clip_triangles(f, glm::dmat4(f.projMatrix), guard);
   f.trianglesDrawn = uint32_t(f.drawIds.size());
 }

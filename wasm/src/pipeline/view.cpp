@@ -83,16 +83,20 @@ void light_faces(Frame& f) {
   }
 }
 
-// Gouraud and textured: lit once per vertex, interpolated by the raster stage.
-// Textured modulates the texture by white light, so its albedo is 1.
+// Gouraud and textured: lit once per vertex, four at a time, interpolated by the
+// raster stage. Textured modulates the texture by white light, so its albedo is 1.
 void light_vertices(Frame& f) {
   const bool modelColors = f.list->hasColors();
   const glm::vec3 albedo = f.options->shading == Shading::Textured ? glm::vec3(1.0f) : f.material.albedo;
-  for (uint32_t v = 0, V = f.vertexCount(); v < V; ++v) {
-    glm::vec3 rgb =
-        phong(at(f.position, v), at(f.normal, v), modelColors ? at(f.color, v) : albedo, f.material, f.lights);
-    std::memcpy(&f.color[3 * v], &rgb, sizeof rgb);
-  }
+  const float *p = f.position.data(), *n = f.normal.data();
+  float* color = f.color.data();
+  const Material material = f.material;
+  const Lights lights = f.lights;
+  for_vertices(0, f.vertexCount(), [=](auto lanes, uint32_t v) {
+    using T = decltype(lanes);
+    const Vec3<T> a = modelColors ? load3<T>(color, v) : splat3<T>(albedo.x, albedo.y, albedo.z);
+    store3(color, v, phong(load3<T>(p, v), load3<T>(n, v), a, material, lights));
+  });
 }
 
 }  // namespace
