@@ -207,6 +207,9 @@ test('the starters run in the render thread; the raster starter draws what the r
   await expect(page.locator('.profile-mine:visible')).toHaveCount(1);
   await expect(page.locator('#code-profile')).toContainText('your code in raster');
   await expect(page.locator('.profile-value.ref:visible').first()).toContainText('ref ');
+  // With the reference in object, world and view, they run as one pass, timed as view.
+  const objectTime = page.locator('.profile-values[data-row="object"]');
+  await expect(objectTime).toContainText('in view’s pass');
 
   // Every other starter runs too, with the helpers they import.
   for (const tab of ['object', 'world', 'view', 'screen']) {
@@ -214,6 +217,8 @@ test('the starters run in the render thread; the raster starter draws what the r
     await page.click('#code-mode-mine + label');
     await expect(page.locator('#code-status')).toHaveText('running mine');
   }
+  // A student's object stage: stage by stage, each timed on its own.
+  await expect(objectTime).toContainText(' ms · ');
   expect((await page.evaluate(() => window.easel.student.active())).sort()).toEqual([
     'object',
     'raster',

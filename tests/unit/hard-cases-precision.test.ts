@@ -5,6 +5,7 @@
 // The half-space variant must keep every invariant; a case it is known to break is
 // kept as `it.fails` with the finding named, so that its fix shows up here.
 import { describe, expect, it } from 'vitest';
+import { STAGES } from '../../web/src/engine/core';
 import { OrbitControls } from '../../web/src/ui/orbit-controls';
 import { brokenGrid, COPLANAR, planesApart } from '../../web/src/labs/hard-case-scenes.js';
 import {
@@ -168,12 +169,28 @@ describe('8. an object 10^6 units from the origin, the camera beside it', () => 
     );
   });
 
-  // Finding: the world stage leaves world positions in float, and at 10^6 a float's
-  // step is 1/16 of a unit: each vertex sits up to 1/32 unit (about 1.7 pixels here)
-  // from where the reference, in double, puts it. It sits there steadily: the view
-  // stage turns R (p - eye), which keeps every frame's rounding the same.
-  it.fails('vertex positions within a pixel of the reference (known finding)', () => {
-    expect(cameraSteps().off).toBeLessThan(1);
+  // Drawn whole, the frame runs object, world and view as one pass, with one
+  // model-view transform per object composed in double: the world position at 10^6
+  // (where a float's step is 1/16 unit) is never rounded to float, and each vertex
+  // lands on the reference's to within the 1/256 pixel that snapping keeps.
+  it('vertex positions within a pixel of the reference', () => {
+    expect(cameraSteps().off).toBeLessThan(0.01);
+  });
+
+  // Stage by stage, as when a student's world stage must see world positions, the
+  // world stage rounds them to float: up to 1/32 unit, about 1.7 pixels here.
+  it('stage by stage, world positions in float put vertices up to 2 pixels off', () => {
+    core.loadShape('sphere', 16);
+    core.setWorldTransform(0, { translate: [1e6, 1e6, 0] });
+    drawScene({ width: 200, height: 150, cull: true, camera: camera(0) });
+    core.beginFrame(0);
+    for (const stage of STAGES) core.runStage(stage);
+    core.endFrame();
+    const xy = core.screenOutput().xy;
+    const ref = core.referenceScreenXY();
+    const off = Math.max(...Array.from(ref, (r, i) => (Number.isNaN(r) ? 0 : Math.abs(xy[i] / 256 - r))));
+    expect(off).toBeGreaterThan(0.5);
+    expect(off).toBeLessThan(2);
   });
 });
 

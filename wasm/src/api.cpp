@@ -374,6 +374,14 @@ EXPORT int easel_run_stage(int stage) {
   return 0;
 }
 
+EXPORT int easel_run_model_view() {
+  if (!in_frame()) return fail("run_model_view: no frame begun");
+  if (g_lastStage != -1) return fail("run_model_view: a stage has already run this frame");
+  g_pipeline.runModelView();
+  g_lastStage = int(Stage::View);
+  return 0;
+}
+
 EXPORT int easel_frame_end() {
   if (!in_frame()) return fail("frame_end: no frame begun");
   g_pipeline.endFrame();
@@ -394,7 +402,8 @@ EXPORT int easel_frame_begin_outside(int target) {
 
 EXPORT int easel_render(int target) {
   if (easel_frame_begin(target)) return -1;
-  for (int s = 0; s < kStageCount; ++s) g_pipeline.runStage(Stage(s));
+  g_pipeline.runModelView();
+  for (int s = int(Stage::Screen); s < kStageCount; ++s) g_pipeline.runStage(Stage(s));
   g_lastStage = kStageCount - 1;
   return easel_frame_end();
 }

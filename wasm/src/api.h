@@ -113,6 +113,9 @@ int easel_set_sampler(int filter, int wrap);
 // ---- Frames: begin, the stages in order, end; or all at once -----------------
 int easel_frame_begin(int target);
 int easel_run_stage(int stage);
+// The object, world and view stages' reference variants as one pass, one model-view
+// transform per object composed in double; only as a frame's first stages.
+int easel_run_model_view(void);
 int easel_frame_end(void);
 int easel_frame_begin_outside(int target);
 int easel_render(int target);

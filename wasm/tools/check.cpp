@@ -314,18 +314,22 @@ void report_streams(const std::string& what, const StreamFindings& r) {
             std::to_string(r.outsideXY[0] / 256.0) + ", " + std::to_string(r.outsideXY[1] / 256.0) + ") pixels");
 }
 
-// Three identical frames, each drawn a different way; the third must allocate nothing.
+// Three identical frames: stage by stage (each stage's output checked by the
+// contract), whole with the one-pass model-view (easel_render, into the other
+// buffer), and stage by stage again, which must allocate nothing. The two ways may
+// clip differently far from the origin (one pass rounds less), so the frame that
+// must not allocate repeats the first.
 void draw(const std::string& what) {
   for (int way = 0; way < 3; ++way) {
-    static const char* kWay[] = {"render(0)", "render(1)", "stages(0)"};
+    static const char* kWay[] = {"stages(0)", "render(1)", "stages(0) again"};
     const std::string at = what + " [" + kWay[way] + "]";
     g_drawing = at;  // before the frame begins: this may allocate
     ++g_frames;
-    if (way < 2) {
-      int rc = easel_render(way);
+    if (way == 1) {
+      int rc = easel_render(1);
       CHECK(rc == 0, at, "returned " + std::to_string(rc) + ": " + error_text());
       if (rc) continue;
-      check_frame(at, way);
+      check_frame(at, 1);
     } else {
       int rc = easel_frame_begin(0);
       CHECK(rc == 0, at, "frame_begin returned " + std::to_string(rc) + ": " + error_text());
@@ -351,8 +355,8 @@ void draw(const std::string& what) {
       report_streams(at, streams);
       check_frame(at, 0);
       // (A refusal builds its message on the heap: then the count says nothing.)
-      if (failedStage < 0 && refusedStage < 0)
-        CHECK(allocations == 0, at, "third identical frame made " + std::to_string(allocations) + " allocations");
+      if (way == 2 && failedStage < 0 && refusedStage < 0)
+        CHECK(allocations == 0, at, "a repeated identical frame made " + std::to_string(allocations) + " allocations");
     }
   }
 }

@@ -127,6 +127,8 @@ void Pipeline::runStage(Stage stage) {
   }
 }
 
+void Pipeline::runModelView() { stage_model_view(frame_); }
+
 // The memory a scene costs beyond the module's own: the capacity of every stream
 // and buffer, which stays from frame to frame (the streams keep theirs).
 size_t Pipeline::streamBytes() const {

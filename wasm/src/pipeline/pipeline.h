@@ -30,6 +30,9 @@ class Pipeline {
   // `target` sized, and no stream filled. It ends with endFrame.
   void beginOutsideFrame(int target);
   void runStage(Stage stage);
+  // The object, world and view stages' reference variants as one pass
+  // (stage_model_view): for a frame in which none of them runs other code.
+  void runModelView();
   void endFrame();
 
   const FrameStats& stats() const { return stats_; }

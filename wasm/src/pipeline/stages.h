@@ -9,6 +9,9 @@ void stage_object(Frame& f);  // list (object space) -> position/normal/tangent,
 void stage_world(Frame& f);   // object -> world space, each object's world transform
 void stage_view(Frame& f);    // world -> view space; culling, lighting, painter's sort
 void stage_screen(Frame& f);  // projection, clipping, divide, viewport, snapping
+// object, world and view at once, for a frame in which all three run the reference:
+// one model-view transform per object, composed in double.
+void stage_model_view(Frame& f);
 // The raster stage's variants are in pipeline/raster/raster.h.
 
 }  // namespace easel

@@ -55,9 +55,9 @@ inline void transform_directions(const float* in, float* out, uint32_t first, ui
 // divided by det M. The cofactor matrix needs no division, so it stays defined
 // when a scale of 0 flattens the object (a flattened sphere keeps normals along the
 // axis it was flattened on); the sign of det M keeps mirrored normals pointing out.
-inline glm::mat3 normal_matrix(const glm::mat4& m4) {
-  const glm::mat3 m(m4);
-  const glm::mat3 cofactor(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
+template <class T>
+glm::mat<3, 3, T> normal_matrix(const glm::mat<3, 3, T>& m) {
+  const glm::mat<3, 3, T> cofactor(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
   return glm::determinant(m) < 0 ? -cofactor : cofactor;
 }
 

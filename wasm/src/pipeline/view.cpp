@@ -99,16 +99,8 @@ void light_vertices(Frame& f) {
   });
 }
 
-}  // namespace
-
-void stage_view(Frame& f) {
-  const uint32_t V = f.vertexCount();
-  const glm::mat3 rotation(f.viewMatrix);
-  const Camera& c = f.options->camera;
-  transform_points_from(f.position.data(), f.position.data(), 0, V, glm::vec3(c.eye[0], c.eye[1], c.eye[2]), rotation);
-  if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), 0, V, rotation);
-  if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), 0, V, rotation);
-
+// What the view stage does after the camera transform.
+void cull_and_light(Frame& f) {
   cull(f);
   const Shading s = f.options->shading;
   // Without a z-buffer the draw order decides what is in front. Wireframe and the
@@ -118,6 +110,45 @@ void stage_view(Frame& f) {
   if (s == Shading::Flat) light_faces(f);
   else if (s == Shading::Gouraud || s == Shading::Textured) light_vertices(f);
   if (s != Shading::Flat) f.faceColor.clear();
+}
+
+}  // namespace
+
+void stage_view(Frame& f) {
+  const uint32_t V = f.vertexCount();
+  const glm::mat3 rotation(f.viewMatrix);
+  const Camera& c = f.options->camera;
+  transform_points_from(f.position.data(), f.position.data(), 0, V, glm::vec3(c.eye[0], c.eye[1], c.eye[2]), rotation);
+  if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), 0, V, rotation);
+  if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), 0, V, rotation);
+  cull_and_light(f);
+}
+
+// p_view = R (W O p - eye) = (R W O) p + R (t - eye), with W O's translation t and
+// the eye subtracted in double: far from the origin (t and the eye at 10^6, where a
+// float's step is 1/16) they cancel exactly, and what is rounded to float is the
+// small offset from the eye. Each vertex is then transformed once, in float, from
+// object space, where its coordinates are small: three float stages round the
+// world position at 10^6 to 1/32 unit first. Normals take R W N(O) and tangents
+// R W O, composed in double likewise.
+void stage_model_view(Frame& f) {
+  const Camera& c = f.options->camera;
+  const glm::dvec3 eye(c.eye[0], c.eye[1], c.eye[2]);
+  const glm::dmat3 view{glm::mat3(f.viewMatrix)};
+  for (const ObjectRange& o : f.list->objects) {
+    const glm::dmat4 placed = glm::dmat4(o.world) * glm::dmat4(o.object);
+    glm::mat4 m{glm::mat3(view * glm::dmat3(placed))};
+    m[3] = glm::vec4(glm::vec3(view * (glm::dvec3(placed[3]) - eye)), 1.0f);
+    transform_points(f.position.data(), f.position.data(), o.firstVertex, o.vertexCount, m);
+    const glm::dmat3 turn = view * glm::dmat3(glm::mat3(o.world));
+    const glm::dmat3 object{glm::mat3(o.object)};
+    if (!f.normal.empty())
+      transform_directions(f.normal.data(), f.normal.data(), o.firstVertex, o.vertexCount,
+                           glm::mat3(turn * normal_matrix(object)));
+    if (!f.tangent.empty())
+      transform_directions(f.tangent.data(), f.tangent.data(), o.firstVertex, o.vertexCount, glm::mat3(turn * object));
+  }
+  cull_and_light(f);
 }
 
 }  // namespace easel

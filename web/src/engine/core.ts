@@ -326,6 +326,13 @@ export class EaselCore {
     this.check(this.module._easel_run_stage(oneOf('stage', stage, STAGES)));
   }
 
+  /** The object, world and view stages' reference variants as one pass, with one
+   * model-view transform per object composed in double: a frame's first call, in a
+   * frame where none of the three runs a student's code. */
+  runModelView(): void {
+    this.check(this.module._easel_run_model_view());
+  }
+
   endFrame(): void {
     this.check(this.module._easel_frame_end());
   }

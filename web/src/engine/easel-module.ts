@@ -70,6 +70,7 @@ export interface EaselModule {
   // Frames: begin, the stages in order, end; or all at once
   _easel_frame_begin(target: number): number;
   _easel_run_stage(stage: number): number;
+  _easel_run_model_view(): number;
   _easel_frame_end(): number;
   _easel_frame_begin_outside(target: number): number;
   _easel_render(target: number): number;

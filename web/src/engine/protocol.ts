@@ -51,6 +51,7 @@ export interface FrameMessage {
   frameMs: number; // the whole frame on the render thread: the sum of the four above
   stats: Stats;
   student: number; // bit i set: stage STAGES[i] ran student code in this frame
+  onePass: boolean; // object, world and view ran as one pass (Core.runModelView), timed in ms[view]
 }
 
 /**

@@ -11,6 +11,9 @@ import { STAGES, type StageName } from '../engine/core';
 type Profile = Extract<HostEvent, { type: 'profile' }>;
 
 const REDRAW_MS = 250;
+// The stages that run inside the view stage's pass when all three are the reference
+// (FrameMessage.onePass): their time is the view row's.
+const IN_VIEWS_PASS = ['object', 'world'];
 // Weight of the newest sample in the running average. Samples come a few times a
 // second: about the last second's count.
 const SMOOTHING = 0.3;
@@ -42,6 +45,7 @@ export class StageProfiler {
   private readonly avg = new Map<string, number>();
   private reference: Record<string, number> | null = null;
   private student: StageName[] = [];
+  private onePass = false;
   private fps = 0;
   private dirty = false;
   private readonly timer: ReturnType<typeof setInterval>;
@@ -71,6 +75,7 @@ export class StageProfiler {
   update(event: Profile): void {
     smooth(this.avg, event.stages);
     this.student = event.student;
+    this.onePass = event.onePass;
     this.fps = event.fps;
     this.dirty = true;
   }
@@ -98,7 +103,7 @@ export class StageProfiler {
     this.table.append(
       h('span', { class: 'profile-name' }, name, mine),
       h('span', { class: 'profile-tracks' }, h('span', { class: 'profile-track' }, bar), refTrack),
-      h('span', { class: 'profile-values' }, value, refValue),
+      h('span', { class: 'profile-values', 'data-row': name }, value, refValue),
     );
     row = { mine, bar, value, refTrack, refBar, refValue };
     this.rows.set(name, row);
@@ -126,7 +131,10 @@ export class StageProfiler {
       row.mine.hidden = !mine;
       row.bar.classList.toggle('mine', mine);
       row.bar.style.width = `${((100 * ms) / scale).toFixed(1)}%`;
-      row.value.textContent = `${ms.toFixed(2)} ms · ${total > 0 ? Math.round((100 * ms) / total) : 0}%`;
+      row.value.textContent =
+        this.onePass && IN_VIEWS_PASS.includes(name)
+          ? 'in view’s pass'
+          : `${ms.toFixed(2)} ms · ${total > 0 ? Math.round((100 * ms) / total) : 0}%`;
       const ref = this.reference?.[name];
       row.refTrack.hidden = ref === undefined;
       row.refValue.hidden = ref === undefined;

@@ -181,7 +181,13 @@ export class StudentHost implements StageHost {
     const fps = ((this.profileFrames - 1) * 1000) / elapsed; // frames between the first and this one
     this.profileAt = time;
     this.profileFrames = 1;
-    this.emit({ type: 'profile', stages, student: STAGES.filter((_, i) => frame.student & (1 << i)), fps });
+    this.emit({
+      type: 'profile',
+      stages,
+      student: STAGES.filter((_, i) => frame.student & (1 << i)),
+      onePass: frame.onePass,
+      fps,
+    });
   }
 
   // ---- the watchdog ---------------------------------------------------------------

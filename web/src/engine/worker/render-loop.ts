@@ -30,6 +30,7 @@ import { WebGL2Raster } from '../baselines/webgl2-raster';
 import type { FrameLook, StageFailure, StageSlots } from './stage-slots';
 
 const RASTER = STAGES.indexOf('raster');
+const VIEW = STAGES.indexOf('view');
 
 export interface WorkerScope {
   postMessage(message: unknown, transfer?: Transferable[]): void;
@@ -95,6 +96,7 @@ export class RenderLoop {
     frameMs: 0,
     stats: null!,
     student: 0,
+    onePass: false,
   };
   // Frames drawn for an answer rather than to be shown (the compare view, the
   // error figures), run in order at the next free buffer.
@@ -275,8 +277,20 @@ export class RenderLoop {
     let t = performance.now(); // each stage's time runs from the end of the one before
     m.clearMs = c.clearMs();
     m.setupMs = t - start - m.clearMs;
+    // With the reference in object, world and view, they run as one pass: one
+    // model-view transform per object, composed in double (docs/design.md). The
+    // reference frame of a compare is split as the student's is, so that the two
+    // profiles compare stage with stage.
+    m.onePass = !this.studentBeforeScreen();
     try {
-      for (let i = 0; i < STAGES.length; i++) {
+      if (m.onePass) {
+        c.runModelView();
+        m.ms.fill(0, 0, VIEW);
+        const now = performance.now();
+        m.ms[VIEW] = now - t;
+        t = now;
+      }
+      for (let i = m.onePass ? VIEW + 1 : 0; i < STAGES.length; i++) {
         if (!reference && slots.has(i)) {
           m.student |= 1 << i;
           last = i;
@@ -316,10 +330,17 @@ export class RenderLoop {
     return null;
   }
 
+  /** Whether object, world or view runs a student's code. */
+  private studentBeforeScreen(): boolean {
+    for (let i = 0; i <= VIEW; i++) if (this.slots.has(i)) return true;
+    return false;
+  }
+
   /** A frame drawn whole by WebGL2: its time is all the raster stage's, read-back included. */
   private runWebGL2Frame(target: 0 | 1): null {
     const m = this.message;
     m.student = 0;
+    m.onePass = false;
     m.ms.fill(0);
     m.setupMs = m.clearMs = 0;
     const t = performance.now();
