@@ -86,7 +86,11 @@ describe('a JavaScript raster stage', () => {
           background: [0, 0, 0],
           camera: { eye, target: [0, 0, 0] },
         });
-        core.render(0);
+        // Stage by stage, as the JavaScript stage's frame runs (drawn whole, object,
+        // world and view run as one pass, which rounds differently).
+        core.beginFrame(0);
+        for (const stage of STAGES) core.runStage(stage);
+        core.endFrame();
         const reference = core.pixels().rgba;
         const student = renderWith('raster', raster, options);
         expect(coverageDiffers(student, reference)).toBe(0);

@@ -120,10 +120,19 @@ template <class T>
 Vec3<T> operator/(const Vec3<T>& a, T s) {
   return {a.x / s, a.y / s, a.z / s};
 }
+template <class T>
+Vec3<T> operator*(const Vec3<T>& a, T s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
 // In glm's order: (x + y) + z.
 template <class T>
 T dot(const Vec3<T>& a, const Vec3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+// In glm's order.
+template <class T>
+Vec3<T> cross(const Vec3<T>& x, const Vec3<T>& y) {
+  return {x.y * y.z - y.y * x.z, x.z * y.x - y.z * x.x, x.x * y.y - y.x * x.y};
 }
 template <class T, class Mask>
 Vec3<T> select3(Mask mask, const Vec3<T>& a, const Vec3<T>& b) {
@@ -148,6 +157,17 @@ inline Vec3<f4> load3(const float* s, uint32_t v) {
   return {__builtin_shufflevector(x01, q[2], 0, 1, 2, 5), __builtin_shufflevector(y01, q[2], 0, 1, 2, 6),
           __builtin_shufflevector(z01, q[2], 0, 1, 4, 7)};
 }
+
+// Vertex v[k] of an xyz stream in lane k: the corners of one face or of four.
+inline Vec3<float> gather3(const float* s, const uint32_t* v, float) { return load3<float>(s, v[0]); }
+inline Vec3<f4> gather3(const float* s, const uint32_t* v, f4) {
+  const auto lanes = [&](int k) { return f4{s[3 * v[0] + k], s[3 * v[1] + k], s[3 * v[2] + k], s[3 * v[3] + k]}; };
+  return {lanes(0), lanes(1), lanes(2)};
+}
+
+// Lane k of one vector or of four.
+inline Vec3<float> lane(const Vec3<float>& v, int) { return v; }
+inline Vec3<float> lane(const Vec3<f4>& v, int k) { return {v.x[k], v.y[k], v.z[k]}; }
 
 inline void store3(float* s, uint32_t v, const Vec3<float>& q) {
   s[3 * v] = q.x;

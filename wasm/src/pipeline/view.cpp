@@ -17,8 +17,15 @@ glm::vec3 at(const Stream<float>& s, uint32_t v) { return vec(s.data() + 3 * v);
 
 // Seen from the eye, a front face winds counter-clockwise: its normal points back
 // towards the eye. Perspective: the eye is at the origin; orthographic: along +z.
-bool front_facing(const glm::vec3& p0, const glm::vec3& n, Projection projection) {
-  return projection == Projection::Perspective ? glm::dot(n, p0) < 0 : n.z > 0;
+template <class T>
+auto front_facing(const Vec3<T>& p0, const Vec3<T>& n, Projection projection) {
+  return projection == Projection::Perspective ? dot(n, p0) < splat<T>(0) : n.z > splat<T>(0);
+}
+
+// The unnormalised normal of the face with corners p0, p1, p2 (counter-clockwise).
+template <class T>
+Vec3<T> face_normal(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
+  return cross(p1 - p0, p2 - p0);
 }
 
 void cull(Frame& f) {
@@ -31,9 +38,10 @@ void cull(Frame& f) {
     return;
   }
   const Projection projection = f.options->camera.projection;
+  const float* p = f.position.data();
   for (uint32_t t = 0; t < T; ++t) {
-    glm::vec3 p0 = at(f.position, idx[3 * t]);
-    glm::vec3 n = glm::cross(at(f.position, idx[3 * t + 1]) - p0, at(f.position, idx[3 * t + 2]) - p0);
+    const Vec3<float> p0 = load3<float>(p, idx[3 * t]);
+    const Vec3<float> n = face_normal(p0, load3<float>(p, idx[3 * t + 1]), load3<float>(p, idx[3 * t + 2]));
     if (front_facing(p0, n, projection)) f.visible[kept++] = t;
   }
   f.visible.resize(kept);
@@ -60,27 +68,39 @@ void painter_sort(Frame& f) {
   for (size_t i = 0; i < f.visible.size(); ++i) f.visible[i] = uint32_t(f.sortKeys[i]);
 }
 
-// Flat shading: one colour per face, lit at its centroid. Faces seen from behind
-// (culling off) are lit from the side the eye sees.
+// Flat shading: one colour per face, lit at its centroid, four faces at a time.
+// Faces seen from behind (culling off) are lit from the side the eye sees; a
+// zero-area face has no normal to light and gets the ambient term.
 void light_faces(Frame& f) {
   const uint32_t* idx = f.list->indices.data();
   const bool modelColors = f.list->hasColors();
   f.faceColor.resize(3 * size_t(f.list->triangleCount()));
-  for (uint32_t t : f.visible) {
-    uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
-    glm::vec3 p0 = at(f.position, a), p1 = at(f.position, b), p2 = at(f.position, c);
-    glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
-    float len = glm::length(n);
-    glm::vec3 centroid = (p0 + p1 + p2) / 3.0f;
-    glm::vec3 albedo = modelColors ? (at(f.color, a) + at(f.color, b) + at(f.color, c)) / 3.0f : f.material.albedo;
-    glm::vec3 rgb = f.material.ambient * albedo;  // a zero-area face has no normal to light
-    if (len > 0) {
-      n /= len;
-      if (!front_facing(p0, n, f.options->camera.projection)) n = -n;
-      rgb = phong(centroid, n, albedo, f.material, f.lights);
-    }
-    std::memcpy(&f.faceColor[3 * t], &rgb, sizeof rgb);
-  }
+  const float *p = f.position.data(), *color = f.color.data();
+  float* out = f.faceColor.data();
+  const uint32_t* visible = f.visible.data();
+  const Material material = f.material;
+  const Lights lights = f.lights;
+  const Projection projection = f.options->camera.projection;
+  for_vertices(0, uint32_t(f.visible.size()), [=](auto lanes, uint32_t i) {
+    using T = decltype(lanes);
+    uint32_t corner[3][4];
+    for (int k = 0; k < int(sizeof(T) / sizeof(float)); ++k)
+      for (int c = 0; c < 3; ++c) corner[c][k] = idx[3 * visible[i + k] + c];
+    const Vec3<T> p0 = gather3(p, corner[0], T{}), p1 = gather3(p, corner[1], T{}), p2 = gather3(p, corner[2], T{});
+    const Vec3<T> n = face_normal(p0, p1, p2);
+    const T len = sqrt_lanes(dot(n, n));
+    const T third = splat<T>(3);
+    const Vec3<T> centroid = (p0 + p1 + p2) / third;
+    const Vec3<T> albedo =
+        modelColors
+            ? (gather3(color, corner[0], T{}) + gather3(color, corner[1], T{}) + gather3(color, corner[2], T{})) / third
+            : splat3<T>(material.albedo.x, material.albedo.y, material.albedo.z);
+    const Vec3<T> unit = n / len;
+    const Vec3<T> toEye = select3(front_facing(p0, unit, projection), unit, -unit);
+    const Vec3<T> rgb = select3(len > splat<T>(0), phong(centroid, toEye, albedo, material, lights),
+                                splat<T>(material.ambient) * albedo);
+    for (int k = 0; k < int(sizeof(T) / sizeof(float)); ++k) store3(out, visible[i + k], lane(rgb, k));
+  });
 }
 
 // Gouraud and textured: lit once per vertex, four at a time, interpolated by the
