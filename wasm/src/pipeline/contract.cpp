@@ -23,14 +23,16 @@ struct Report {
 
 std::string element(const char* stream, size_t i) { return std::string(stream) + "[" + std::to_string(i) + "]"; }
 
-bool finite_stream(Report& r, const char* name, const Stream<float>& s, int width) {
-  static const char* axis[4] = {"x", "y", "z", "w"};
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (std::isfinite(s[i])) continue;
-    std::string where = width > 1 ? " (vertex " + std::to_string(i / width) + ", " + axis[i % width] + ")" : "";
-    return r.fail(element(name, i) + " is " + (std::isnan(s[i]) ? "NaN" : "infinite") + where +
-                  "; every value must be a finite number");
-  }
+// Element i of a stream of three values per `per` (vertex, triangle), named by
+// `parts` ("xyz", "rgb"), is not a finite number.
+bool not_finite(Report& r, const char* name, size_t i, float value, const char* per, const char* parts) {
+  return r.fail(element(name, i) + " is " + (std::isnan(value) ? "NaN" : "infinite") + " (" + per + " " +
+                std::to_string(i / 3) + ", " + parts[i % 3] + "); every value must be a finite number");
+}
+
+bool finite_stream(Report& r, const char* name, const Stream<float>& s, const char* parts) {
+  for (size_t i = 0; i < s.size(); ++i)
+    if (!std::isfinite(s[i])) return not_finite(r, name, i, s[i], "vertex", parts);
   return true;
 }
 
@@ -46,9 +48,9 @@ bool stream_length(Report& r, const char* name, size_t have, size_t want, const 
 bool vertex_streams(Report& r, const Frame& f, uint32_t V, bool colors) {
   return stream_length(r, "position", f.position.size(), 3 * size_t(V), "3 per vertex") &&
          stream_length(r, "normal", f.normal.size(), 3 * size_t(V), "3 per vertex") &&
-         finite_stream(r, "position", f.position, 3) && finite_stream(r, "normal", f.normal, 3) &&
+         finite_stream(r, "position", f.position, "xyz") && finite_stream(r, "normal", f.normal, "xyz") &&
          (!colors || (stream_length(r, "color", f.color.size(), 3 * size_t(V), "3 per vertex") &&
-                      finite_stream(r, "color", f.color, 3)));
+                      finite_stream(r, "color", f.color, "rgb")));
 }
 
 bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_t limit, const char* what) {
@@ -59,12 +61,23 @@ bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_
   return true;
 }
 
+// Face colours of the visible triangles, in draw order: the raster stage reads no
+// other, and a culled triangle's may hold anything (a frame lights only the visible).
+bool face_colors(Report& r, const Frame& f, uint32_t T) {
+  if (!stream_length(r, "faceColor", f.faceColor.size(), 3 * size_t(T), "3 per triangle")) return false;
+  if (f.faceColor.empty()) return true;
+  for (uint32_t t : f.visible)
+    for (size_t i = 3 * size_t(t); i < 3 * size_t(t) + 3; ++i)
+      if (!std::isfinite(f.faceColor[i])) return not_finite(r, "faceColor", i, f.faceColor[i], "triangle", "rgb");
+  return true;
+}
+
 bool view_output(Report& r, const Frame& f) {
   const uint32_t T = f.list->triangleCount();
   if (f.visible.size() > T)
     return r.fail("visible has " + std::to_string(f.visible.size()) + " entries, more than the " + std::to_string(T) +
                   " triangles");
-  return index_range(r, "visible", f.visible, T, "triangle") && finite_stream(r, "faceColor", f.faceColor, 3);
+  return index_range(r, "visible", f.visible, T, "triangle") && face_colors(r, f, T);
 }
 
 // Every vertex a drawn triangle uses must be inside the guard band with a usable
@@ -98,7 +111,9 @@ bool screen_output(Report& r, const Frame& f) {
   return true;
 }
 
-bool raster_output(Report& r, const Frame& f) {
+// Any stage may write the framebuffer, not only raster; the depth test of this
+// frame's raster stage reads the depth buffer as window depths in 0..1.
+bool depth_buffer(Report& r, const Frame& f) {
   const Framebuffer& t = f.target;
   if (!t.depth) return true;
   for (size_t i = 0, n = size_t(t.width) * t.height; i < n; ++i)
@@ -115,10 +130,10 @@ bool check_after_stage(const Frame& f, Stage stage, std::string& message) {
   const uint32_t V = f.list->vertexCount();
   switch (stage) {
     case Stage::Object:
-    case Stage::World: return vertex_streams(r, f, V, false);
-    case Stage::View: return vertex_streams(r, f, V, true) && view_output(r, f);
-    case Stage::Screen: return screen_output(r, f);
-    case Stage::Raster: return raster_output(r, f);
+    case Stage::World: return vertex_streams(r, f, V, false) && depth_buffer(r, f);
+    case Stage::View: return vertex_streams(r, f, V, true) && view_output(r, f) && depth_buffer(r, f);
+    case Stage::Screen: return screen_output(r, f) && depth_buffer(r, f);
+    case Stage::Raster: return depth_buffer(r, f);
   }
   return true;
 }

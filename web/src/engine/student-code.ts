@@ -78,9 +78,18 @@ export function errorMessage(error: unknown): string {
   if (error instanceof Error || (typeof error === 'object' && error !== null && 'message' in error)) {
     const e = error as Error;
     const name = typeof e.name === 'string' && e.name && e.name !== 'Error' ? `${e.name}: ` : '';
-    return `${name}${String(e.message)}`;
+    return `${name}${text(e.message)}`;
   }
-  return `uncaught ${typeof error === 'string' ? JSON.stringify(error) : String(error)}`;
+  return `uncaught ${typeof error === 'string' ? JSON.stringify(error) : text(error)}`;
+}
+
+/** A value as text, also one that String() refuses (an object with no prototype). */
+function text(value: unknown): string {
+  try {
+    return String(value);
+  } catch {
+    return Object.prototype.toString.call(value);
+  }
 }
 
 /**

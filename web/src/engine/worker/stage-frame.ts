@@ -316,7 +316,9 @@ export class StageFrame {
 
   private resize(name: StreamName, n: number): void {
     const ptr = this.m._easel_frame_stream_resize(S[name], n);
-    if (!ptr && n > 0) throw new Error(this.m.UTF8ToString(this.m._easel_last_error()));
+    // Null for a failure, and for no elements: the count as the module took it (a
+    // 32-bit whole number) says which.
+    if (!ptr && n >>> 0 > 0) throw new Error(this.m.UTF8ToString(this.m._easel_last_error()));
     // A resize may grow the module's memory, which moves every view.
     const moved = this.m.HEAPU8.buffer !== this.memory;
     this.memory = this.m.HEAPU8.buffer;

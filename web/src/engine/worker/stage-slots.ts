@@ -5,7 +5,10 @@
 // check (house rule 4: checked once, at the boundary) unless it was switched off.
 //
 // A stage that throws, or leaves the frame broken, goes back to the reference at
-// once: the caller abandons that frame and renders the next one without it.
+// once: the caller abandons that frame and renders the next one without it. So
+// does a stage that returns a Promise: its work would land after its frame. What a
+// stage wrote into the triangle list (read only) is undone when the check runs,
+// which it fails, and when the stage fails.
 import { STAGES, type EaselCore, type StageName } from '../core';
 import { StageFrame } from './stage-frame';
 import type { StudentCallReply } from '../protocol';
@@ -46,6 +49,7 @@ export class StageSlots {
   private readonly latest = STAGES.map(() => 0); // the newest load asked for, per stage
   private frame: StageFrame | null = null; // one per module instance
   private frameCore: EaselCore | null = null;
+  private list = new KeptList(); // of the frame's core
   /** Where the main thread can see which stage runs student code (stage-watch.ts). */
   watch = new StageWatch(null);
 
@@ -105,30 +109,123 @@ export class StageSlots {
     if (!frame || this.frameCore !== core) {
       frame = this.frame = new StageFrame(core);
       this.frameCore = core;
+      this.list = new KeptList();
     }
     frame.refresh(look);
+    this.list.keep(core, frame);
     this.watch.enter(stage);
+    let result: unknown;
     try {
-      fn(frame);
+      result = fn(frame);
     } catch (error) {
       this.watch.leave();
-      return this.fail(stage, 'runtime', locateError(error, this.modules[stage]!));
+      return this.fail(frame, stage, 'runtime', locateError(error, this.modules[stage]!));
     }
     this.watch.leave();
+    if (result instanceof Promise) {
+      ignoreRejection(result);
+      return this.fail(frame, stage, 'runtime', {
+        message: `the ${STAGES[stage]} stage returned a Promise: a stage must do all its work before it returns, so it cannot be async or await anything`,
+      });
+    }
     if (!this.contract) return null;
+    const changed = this.list.restore(frame);
+    if (changed)
+      return this.fail(frame, stage, 'contract', { message: `after the ${STAGES[stage]} stage: ${changed}` });
     const fault = frame.pixelFault;
     if (fault) {
       const { width: w, height: h } = frame;
-      return this.fail(stage, 'contract', {
+      return this.fail(frame, stage, 'contract', {
         message: `after the ${STAGES[stage]} stage: setPixel(${fault.x}, ${fault.y}) is outside the ${w}x${h} framebuffer; x must be a whole number from 0 to ${w - 1} and y from 0 to ${h - 1}`,
       });
     }
     const broken = core.checkStage(STAGES[stage]);
-    return broken === null ? null : this.fail(stage, 'contract', { message: broken });
+    return broken === null ? null : this.fail(frame, stage, 'contract', { message: broken });
   }
 
-  private fail(stage: number, kind: StageFailure['kind'], error: LocatedError): StageFailure {
+  /** The frame is given up: the triangle list as the scene made it, the depth buffer
+   * as the frame began (cleared to the far plane), and the stage on the reference. */
+  private fail(frame: StageFrame, stage: number, kind: StageFailure['kind'], error: LocatedError): StageFailure {
+    this.list.restore(frame);
+    frame.depth?.fill(1);
     this.clear(stage);
     return { stage: STAGES[stage], kind, error };
   }
+}
+
+/** A promise a stage returned settles after its frame: a rejection then is no one's to hear. */
+function ignoreRejection(promise: Promise<unknown>): void {
+  try {
+    Promise.prototype.then.call(promise, undefined, () => {});
+  } catch {
+    // a Promise subclass of the student's that refuses even that: nothing to undo
+  }
+}
+
+// The list fields of the frame, by the names of their streams.
+const LIST_FIELDS = [
+  ['listPosition', 'listPositions'],
+  ['listNormal', 'listNormals'],
+  ['listIndex', 'indices'],
+  ['listColor', 'listColors'],
+  ['listUV', 'listUVs'],
+] as const;
+type ListView = StageFrame[(typeof LIST_FIELDS)[number][1]];
+
+/**
+ * The triangle list as the scene made it. The frame's list fields view the scene's
+ * own list, which every later frame starts from, on the reference too; a typed
+ * array cannot be made read only, so a copy is kept to find a stage's writes into
+ * it and undo them. Both are compared as 32-bit words, in one loop for every
+ * stream (one that reads floats and integers both is slower).
+ */
+class KeptList {
+  private readonly copies: ListView[] = LIST_FIELDS.map(() => new Float32Array(0));
+  private readonly copyWords: Uint32Array<ArrayBufferLike>[] = LIST_FIELDS.map(() => new Uint32Array(0));
+  private readonly views: ListView[] = LIST_FIELDS.map(() => new Float32Array(0)); // the frame's, as last seen
+  private readonly viewWords: Uint32Array<ArrayBufferLike>[] = LIST_FIELDS.map(() => new Uint32Array(0));
+  private version = -1;
+
+  /** Copies the list when the scene changed, or when it has a stream it did not
+   * have (normals and uvs are made when a stage first needs them). */
+  keep(core: EaselCore, frame: StageFrame): void {
+    const version = core.sceneVersion('geometry');
+    for (let i = 0; i < LIST_FIELDS.length; i++) {
+      const view = this.see(frame, i);
+      if (version === this.version && view.length === this.copies[i].length) continue;
+      this.copies[i] = view.slice();
+      this.copyWords[i] = words(this.copies[i]);
+    }
+    this.version = version;
+  }
+
+  /** Puts back what a stage changed in the list; says what its first change was, or null. */
+  restore(frame: StageFrame): string | null {
+    let first: string | null = null;
+    for (let i = 0; i < LIST_FIELDS.length; i++) {
+      this.see(frame, i);
+      const now = this.viewWords[i];
+      const was = this.copyWords[i];
+      for (let k = 0; k < now.length; k++) {
+        if (now[k] === was[k]) continue;
+        first ??= `${LIST_FIELDS[i][0]}[${k}] was changed from ${this.copies[i][k]} to ${this.views[i][k]}; the triangle list is read only (it was put back)`;
+        now[k] = was[k];
+      }
+    }
+    return first;
+  }
+
+  /** The frame's view of list stream i, with its words viewed again when it moved. */
+  private see(frame: StageFrame, i: number): ListView {
+    const view = frame[LIST_FIELDS[i][1]];
+    if (view !== this.views[i]) {
+      this.views[i] = view;
+      this.viewWords[i] = words(view);
+    }
+    return view;
+  }
+}
+
+function words(view: ListView): Uint32Array<ArrayBufferLike> {
+  return new Uint32Array(view.buffer, view.byteOffset, view.length);
 }
