@@ -306,6 +306,16 @@ describe('bodies that broke the page once', () => {
     await trial(STAGE.view, 'flat', nothing, reference); // it was rejected for the value left behind
   });
 
+  it('a stage that puts something else in a frame field leaves the next stage a whole frame', async () => {
+    const reference = await referenceOf('flat');
+    const replaces =
+      'export default function stage(f) {\n  f.positions = null;\n  f.indices = [];\n  f.color = null;\n}\n';
+    await thread.slots.load(STAGE.world, replaces, '', loader);
+    await thread.frame();
+    await trial(STAGE.world, 'flat', nothing, reference);
+    await trial(STAGE.raster, 'flat', nothing, reference);
+  });
+
   it('names a face colour by its triangle and channel', async () => {
     await referenceOf('flat');
     const t = streamsAt(STAGE.view, 'flat').visible[0];

@@ -307,9 +307,8 @@ export class StageFrame {
     const ptr = this.m._easel_frame_stream(S[name]);
     const length = this.lengthOf(name);
     const field = FIELD[name];
-    const views = this as unknown as Record<string, View>; // the stream's field, by its name in FIELD
-    const current = views[field];
-    if (!moved && ptr === this.pointers.get(name) && current.length === length) return;
+    const views = this as unknown as Record<string, unknown>; // the stream's field, by its name in FIELD
+    if (!moved && ptr === this.pointers.get(name) && this.isView(views[field], KIND[name], ptr, length)) return;
     this.pointers.set(name, ptr);
     views[field] = ptr ? this.view(KIND[name], ptr, length) : EMPTY[KIND[name]];
   }
@@ -338,7 +337,13 @@ export class StageFrame {
     const w = this.core.width,
       h = this.core.height;
     const colorPtr = this.m._easel_frame_color();
-    if (moved || w !== this.width || h !== this.height || colorPtr !== this.pointers.get('color' as StreamName)) {
+    if (
+      moved ||
+      w !== this.width ||
+      h !== this.height ||
+      colorPtr !== this.pointers.get('color' as StreamName) ||
+      !this.isView(this.color, 'u32', colorPtr, w * h)
+    ) {
       this.width = w;
       this.height = h;
       this.pointers.set('color' as StreamName, colorPtr);
@@ -433,6 +438,16 @@ export class StageFrame {
       copy3(this.lights[i].vector, l, 1);
       copy3(this.lights[i].color, l, 4);
     }
+  }
+
+  /** Whether a field still holds the view of the stream at ptr: a stage may have put
+   * something else there (null, a copy), which the next stage must not find. */
+  private isView(field: unknown, kind: 'f32' | 'u32' | 'i32', ptr: number, length: number): boolean {
+    if (!ptr) return field === EMPTY[kind];
+    const v = field as View;
+    return (
+      v instanceof EMPTY[kind].constructor && v.buffer === this.memory && v.byteOffset === ptr && v.length === length
+    );
   }
 
   private view(kind: 'f32' | 'u32' | 'i32', ptr: number, length: number): View {
