@@ -31,6 +31,9 @@ command -v make >/dev/null 2>&1 || missing+=(make)
 command -v g++ >/dev/null 2>&1 || missing+=(g++)
 command -v flock >/dev/null 2>&1 || missing+=(util-linux)
 command -v clang-format >/dev/null 2>&1 || missing+=(clang-format)
+# The fuzz targets (npm run fuzz): Debian's clang ships libFuzzer; zlib is their reference inflate.
+command -v clang++ >/dev/null 2>&1 || missing+=(clang)
+[ -f /usr/include/zlib.h ] || missing+=(zlib1g-dev)
 if [ ${#missing[@]} -gt 0 ]; then
   if [ "$(id -u)" -ne 0 ]; then
     fail "missing system packages: ${missing[*]}. Install them with:

@@ -142,12 +142,13 @@ fs.mkdirSync(reports, { recursive: true });
   }
 }
 
-// ---- types, style and build: tsc, Biome, clang-format, Vite -----------------------
+// ---- types, style, fuzzing and build: tsc, Biome, clang-format, libFuzzer, Vite ---
 // Each counts as one check: the types of every TypeScript file and of the JavaScript
 // under @ts-check; the format and lint of the TypeScript, JavaScript and CSS
-// (biome.json); the format of the C++ (.clang-format); then dist/ (which the
-// end-to-end tests serve). The build runs under the build lock: dist/ must copy a
-// finished WebAssembly module.
+// (biome.json); the format of the C++ (.clang-format); the fuzz targets, each for
+// EASEL_FUZZ_SECONDS (30) on a copy of its corpus (scripts/fuzz.mjs); then dist/
+// (which the end-to-end tests serve). The build runs under the build lock: dist/
+// must copy a finished WebAssembly module.
 const cpp = spawnSync('git', ['ls-files', 'wasm/*.cpp', 'wasm/*.h'], { cwd: root, encoding: 'utf8' })
   .stdout.split('\n')
   .filter(Boolean);
@@ -155,6 +156,7 @@ for (const [name, cmd, args] of [
   ['typecheck', bin('tsc'), ['--noEmit']],
   ['lint and format', bin('biome'), ['ci', '--reporter=summary', '.']],
   ['C++ format', 'clang-format', ['--dry-run', '--Werror', ...cpp]],
+  ['fuzz', process.execPath, [path.join(root, 'scripts/fuzz.mjs')]],
   ['build', 'flock', ['/tmp/easel-make.lock', bin('vite'), 'build', '--logLevel', 'warn']],
 ]) {
   console.log(`\ntest: ${name}`);

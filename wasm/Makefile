@@ -66,6 +66,30 @@ build/native/check: tools/check.cpp build/native/libeasel.a Makefile
 	$(CXX) $(CXXFLAGS_COMMON) -O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=all $< build/native/libeasel.a -o $@
 .PHONY: check
 
+# make fuzz: the libFuzzer targets, one per fuzz/*.cpp, into build/fuzz/ (run them
+# with scripts/fuzz.mjs). The core is built a fourth time, by clang with coverage
+# and AddressSanitizer and UndefinedBehaviorSanitizer; each target links it with
+# libFuzzer and zlib, the reference the gzip target compares against.
+FUZZ_CXX ?= clang++
+FUZZ_SRCS := $(sort $(wildcard fuzz/*.cpp))
+FUZZ_BINS := $(FUZZ_SRCS:fuzz/%.cpp=build/fuzz/%)
+FUZZ_FLAGS := $(CXXFLAGS_COMMON) -O1 -g1
+OBJ_FZ := $(SRCS:src/%.cpp=build/fuzz/obj/%.o)
+
+build/fuzz/obj/%.o: src/%.cpp Makefile | $(INC)/glm
+	@mkdir -p $(dir $@)
+	$(FUZZ_CXX) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link,address,undefined -MMD -MP -c $< -o $@
+
+build/fuzz/libeasel.a: $(OBJ_FZ)
+	ar rcs $@ $^
+
+build/fuzz/%: fuzz/%.cpp build/fuzz/libeasel.a Makefile
+	$(FUZZ_CXX) $(FUZZ_FLAGS) -fsanitize=fuzzer,address,undefined -MMD -MP -MF $@.d $< build/fuzz/libeasel.a -lz -o $@
+
+fuzz: $(FUZZ_BINS)
+.PHONY: fuzz
+-include $(OBJ_FZ:.o=.d) $(FUZZ_BINS:=.d)
+
 clean:
 	rm -rf build $(OUT)
 

@@ -9,6 +9,8 @@ export interface CheckedStreams {
   position: Float32Array;
   normal: Float32Array;
   color: Float32Array;
+  uv: Float32Array;
+  tangent: Float32Array;
   faceColor: Float32Array;
   visible: Uint32Array;
   screenXY: Int32Array;
@@ -17,6 +19,28 @@ export interface CheckedStreams {
   drawTris: Uint32Array;
   drawIds: Uint32Array;
   depth: Float32Array | null;
+}
+
+/** Which streams the frame needs whole (the others may be left empty): from the
+ * shading and whether the model has colours of its own. */
+export interface Needs {
+  normal: boolean;
+  color: boolean;
+  uv: boolean;
+  faceColor: boolean;
+}
+
+/** The needs of a frame in this shading: normals to light per vertex or per pixel,
+ * colours where per-vertex lighting writes them or the model brings its own, texture
+ * coordinates to texture and bump, face colours in flat shading. */
+export function needsOf(shading: string, modelColors: boolean): Needs {
+  const flat = shading === 'flat';
+  return {
+    normal: shading !== 'wireframe' && !flat,
+    color: shading === 'gouraud' || shading === 'textured' || (modelColors && shading !== 'wireframe'),
+    uv: shading === 'textured' || shading === 'bump',
+    faceColor: flat,
+  };
 }
 
 /** What the check names: an element, or a stream whose length is wrong (no index). */
@@ -42,26 +66,39 @@ export function firstChange(list: ListStreams): Fault | null {
 
 /** The first fault in the streams after `stage`, in the check's order; null when
  * they pass. V and T: the triangle list's vertices and triangles. */
-export function firstFault(stage: StageName, s: CheckedStreams, V: number, T: number): Fault | null {
-  return stageFault(stage, s, V, T) ?? (s.depth ? firstOutside(s.depth, 'depth', 0, 1) : null);
+export function firstFault(stage: StageName, s: CheckedStreams, V: number, T: number, needs: Needs): Fault | null {
+  return stageFault(stage, s, V, T, needs) ?? (s.depth ? firstOutside(s.depth, 'depth', 0, 1) : null);
 }
 
-function stageFault(stage: StageName, s: CheckedStreams, V: number, T: number): Fault | null {
+function stageFault(stage: StageName, s: CheckedStreams, V: number, T: number, needs: Needs): Fault | null {
   switch (stage) {
     case 'object':
     case 'world':
-      return vertexFault(s, V, false);
+      return vertexFault(s, V, T, needs, false);
     case 'view':
-      return vertexFault(s, V, true) ?? viewFault(s, T);
+      return vertexFault(s, V, T, needs, true) ?? viewFault(s, T);
     case 'screen':
-      return screenFault(s, T);
+      return screenFault(s, T, needs);
     case 'raster':
       return null;
   }
 }
 
-function lengthFault(name: string, have: number, want: number): Fault | null {
-  return have === want || have === 0 ? null : { stream: name };
+/** A stream of the wrong length: one the frame needs must be whole, another may be empty. */
+function lengthFault(name: string, have: number, want: number, needed = true): Fault | null {
+  return have === want || (have === 0 && !needed) ? null : { stream: name };
+}
+
+/** Every stream the later stages index, for n vertices and T list triangles. */
+function lengthsFault(s: CheckedStreams, n: number, T: number, needs: Needs): Fault | null {
+  return (
+    lengthFault('position', s.position.length, 3 * n) ??
+    lengthFault('normal', s.normal.length, 3 * n, needs.normal) ??
+    lengthFault('color', s.color.length, 3 * n, needs.color) ??
+    lengthFault('uv', s.uv.length, 2 * n, needs.uv) ??
+    lengthFault('tangent', s.tangent.length, 3 * n, false) ??
+    lengthFault('faceColor', s.faceColor.length, 3 * T, needs.faceColor)
+  );
 }
 
 function firstNonFinite(values: Float32Array, name: string): Fault | null {
@@ -79,19 +116,18 @@ function firstPast(values: Uint32Array, name: string, limit: number): Fault | nu
   return i < 0 ? null : { stream: name, index: i };
 }
 
-function vertexFault(s: CheckedStreams, V: number, colors: boolean): Fault | null {
+function vertexFault(s: CheckedStreams, V: number, T: number, needs: Needs, colors: boolean): Fault | null {
   return (
-    lengthFault('position', s.position.length, 3 * V) ??
-    lengthFault('normal', s.normal.length, 3 * V) ??
+    lengthsFault(s, V, T, needs) ??
     firstNonFinite(s.position, 'position') ??
     firstNonFinite(s.normal, 'normal') ??
-    (colors ? (lengthFault('color', s.color.length, 3 * V) ?? firstNonFinite(s.color, 'color')) : null)
+    (colors ? firstNonFinite(s.color, 'color') : null)
   );
 }
 
 function viewFault(s: CheckedStreams, T: number): Fault | null {
   if (s.visible.length > T) return { stream: 'visible' };
-  return firstPast(s.visible, 'visible', T) ?? lengthFault('faceColor', s.faceColor.length, 3 * T) ?? faceColorFault(s);
+  return firstPast(s.visible, 'visible', T) ?? faceColorFault(s);
 }
 
 /** The first face colour of a visible triangle that is not finite, in draw order. */
@@ -103,9 +139,10 @@ function faceColorFault(s: CheckedStreams): Fault | null {
   return null;
 }
 
-function screenFault(s: CheckedStreams, T: number): Fault | null {
+function screenFault(s: CheckedStreams, T: number, needs: Needs): Fault | null {
   const N = Math.floor(s.position.length / 3); // vertices: a partial one (addVertices(0.5)) is none
   const lengths =
+    lengthsFault(s, N, T, needs) ??
     lengthFault('screenXY', s.screenXY.length, 2 * N) ??
     lengthFault('screenZ', s.screenZ.length, N) ??
     lengthFault('screenInvW', s.screenInvW.length, N) ??

@@ -24,7 +24,7 @@ import { EaselCore, STAGES, type StageName } from '../../web/src/engine/core';
 import type { ModuleLoader } from '../../web/src/engine/student-code';
 import { StageFrame } from '../../web/src/engine/worker/stage-frame';
 import type { StageFailure } from '../../web/src/engine/worker/stage-slots';
-import { type CheckedStreams, type Fault, firstChange, firstFault, type ListStreams } from './contract-model';
+import { type CheckedStreams, type Fault, firstChange, firstFault, type ListStreams, needsOf } from './contract-model';
 import { loadModule } from './module';
 import { type Heard, RenderThread } from './render-thread';
 import {
@@ -121,6 +121,8 @@ function checked(f: StandInFrame): CheckedStreams {
     position: s.positions as Float32Array,
     normal: s.normals as Float32Array,
     color: s.colors as Float32Array,
+    uv: s.uvs as Float32Array,
+    tangent: s.tangents as Float32Array,
     faceColor: s.faceColors as Float32Array,
     visible: s.visible as Uint32Array,
     screenXY: s.screenXY as Int32Array,
@@ -138,7 +140,7 @@ function shown(error: Error): string {
 }
 
 /** Runs the body's module on copies of the streams: what the engine must make of it. */
-async function expected(stage: StageName, b: Body, start: Snapshot): Promise<Expected> {
+async function expected(stage: StageName, look: Look, b: Body, start: Snapshot): Promise<Expected> {
   const { default: run } = await import(/* @vite-ignore */ dataURL(sourceOf(b)));
   const f = new StandInFrame(start);
   let result: unknown;
@@ -155,7 +157,8 @@ async function expected(stage: StageName, b: Body, start: Snapshot): Promise<Exp
   }
   const list: ListStreams = LIST.map(([field, stream]) => [stream, start[field]!, f.streams[field]!]);
   const [V, T] = [start.listPositions.length / 3, start.indices.length / 3];
-  const fault = firstChange(list) ?? firstFault(stage, checked(f), V, T);
+  const needs = needsOf(look, start.listColors.length > 0);
+  const fault = firstChange(list) ?? firstFault(stage, checked(f), V, T, needs);
   return fault ? { kind: 'contract', fault } : { kind: 'drawn' };
 }
 
@@ -204,7 +207,7 @@ async function trial(stage: number, look: Look, b: Body, reference: Uint8Clamped
   const handedIn = source.slice();
   made.length = 0;
   expect(await thread.slots.load(stage, source, '', loader)).toEqual({ ok: true });
-  const want = await expected(name, b, streamsAt(stage, look));
+  const want = await expected(name, look, b, streamsAt(stage, look));
   const bad = await thread.frame();
   thread.slots.clear(stage);
   const frames = [...bad, ...(await thread.frame())];

@@ -36,21 +36,36 @@ bool finite_stream(Report& r, const char* name, const Stream<float>& s, const ch
   return true;
 }
 
-bool stream_length(Report& r, const char* name, size_t have, size_t want, const char* per) {
-  if (have == want || have == 0) return true;
+// A stream the frame needs must be whole; one it can go without may be left empty.
+bool stream_length(Report& r, const char* name, size_t have, size_t want, const char* per, bool needed) {
+  if (have == want || (have == 0 && !needed)) return true;
   return r.fail(std::string(name) + " has " + std::to_string(have) + " values; expected " + std::to_string(want) +
                 " (" + per + ")");
 }
 
-// The vertex streams a stage writes: positions and normals from the object and
-// world stages, and the view stage's colours too. Streams a stage does not write
-// are not its to answer for.
+// Every stream the later stages index, whichever stage wrote it, has its values
+// for each of the n vertices (face colours: for each list triangle); one the frame
+// can go without may be empty (the raster stage fills in missing normals, colours
+// and tangents). Colours are needed where the pipeline filled them: per-vertex
+// lighting writes them in place, and flat shading reads the model's own.
+bool stream_lengths(Report& r, const Frame& f, size_t n) {
+  const bool flat = f.options->shading == Shading::Flat;
+  const bool colors = (f.streams & kColor) && (!flat || f.list->hasColors());
+  const size_t T = f.list->triangleCount();
+  return stream_length(r, "position", f.position.size(), 3 * n, "3 per vertex", true) &&
+         stream_length(r, "normal", f.normal.size(), 3 * n, "3 per vertex", f.streams & kNormal) &&
+         stream_length(r, "color", f.color.size(), 3 * n, "3 per vertex", colors) &&
+         stream_length(r, "uv", f.uv.size(), 2 * n, "2 per vertex", f.streams & kUV) &&
+         stream_length(r, "tangent", f.tangent.size(), 3 * n, "3 per vertex", false) &&
+         stream_length(r, "faceColor", f.faceColor.size(), 3 * T, "3 per triangle", flat);
+}
+
+// The values a stage writes: positions and normals from the object and world
+// stages, and the view stage's colours too. Values a stage does not write are not
+// its to answer for.
 bool vertex_streams(Report& r, const Frame& f, uint32_t V, bool colors) {
-  return stream_length(r, "position", f.position.size(), 3 * size_t(V), "3 per vertex") &&
-         stream_length(r, "normal", f.normal.size(), 3 * size_t(V), "3 per vertex") &&
-         finite_stream(r, "position", f.position, "xyz") && finite_stream(r, "normal", f.normal, "xyz") &&
-         (!colors || (stream_length(r, "color", f.color.size(), 3 * size_t(V), "3 per vertex") &&
-                      finite_stream(r, "color", f.color, "rgb")));
+  return stream_lengths(r, f, V) && finite_stream(r, "position", f.position, "xyz") &&
+         finite_stream(r, "normal", f.normal, "xyz") && (!colors || finite_stream(r, "color", f.color, "rgb"));
 }
 
 bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_t limit, const char* what) {
@@ -63,9 +78,8 @@ bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_
 
 // Face colours of the visible triangles, in draw order: the raster stage reads no
 // other, and a culled triangle's may hold anything (a frame lights only the visible).
-bool face_colors(Report& r, const Frame& f, uint32_t T) {
-  if (!stream_length(r, "faceColor", f.faceColor.size(), 3 * size_t(T), "3 per triangle")) return false;
-  if (f.faceColor.empty()) return true;
+bool face_colors(Report& r, const Frame& f) {
+  if (f.faceColor.empty()) return true;  // not flat shading (its length is checked with the others')
   for (uint32_t t : f.visible)
     for (size_t i = 3 * size_t(t); i < 3 * size_t(t) + 3; ++i)
       if (!std::isfinite(f.faceColor[i])) return not_finite(r, "faceColor", i, f.faceColor[i], "triangle", "rgb");
@@ -77,16 +91,17 @@ bool view_output(Report& r, const Frame& f) {
   if (f.visible.size() > T)
     return r.fail("visible has " + std::to_string(f.visible.size()) + " entries, more than the " + std::to_string(T) +
                   " triangles");
-  return index_range(r, "visible", f.visible, T, "triangle") && face_colors(r, f, T);
+  return index_range(r, "visible", f.visible, T, "triangle") && face_colors(r, f);
 }
 
 // Every vertex a drawn triangle uses must be inside the guard band with a usable
 // depth and 1/w; vertices no triangle uses may hold anything.
 bool screen_output(Report& r, const Frame& f) {
   const uint32_t N = f.vertexCount();
-  if (!stream_length(r, "screenXY", f.screenXY.size(), 2 * size_t(N), "2 per vertex") ||
-      !stream_length(r, "screenZ", f.screenZ.size(), N, "1 per vertex") ||
-      !stream_length(r, "screenInvW", f.screenInvW.size(), N, "1 per vertex"))
+  if (!stream_lengths(r, f, N) ||
+      !stream_length(r, "screenXY", f.screenXY.size(), 2 * size_t(N), "2 per vertex", true) ||
+      !stream_length(r, "screenZ", f.screenZ.size(), N, "1 per vertex", true) ||
+      !stream_length(r, "screenInvW", f.screenInvW.size(), N, "1 per vertex", true))
     return false;
   if (f.drawTris.size() != 3 * f.drawIds.size())
     return r.fail("drawTris has " + std::to_string(f.drawTris.size()) + " entries; expected 3 per drawId (" +

@@ -106,8 +106,13 @@ struct ScreenStreams {
     const T x = (c.x * iw * half + half) * splat<T>(width);
     const T y = (half - c.y * iw * half) * splat<T>(height);  // row 0 at the top
     const T depth = min_lanes(max_lanes(c.z * iw * half + half, zero), splat<T>(1));
-    const auto sx = int_lanes(nearest_lanes(x * splat<T>(kSubpixel))),
-               sy = int_lanes(nearest_lanes(y * splat<T>(kSubpixel)));
+    // Held inside the int32 range before the conversion, which is undefined past it
+    // in C++ (WebAssembly saturates). Only vertices in front and inside the guard
+    // band (2^22 in 1/256 pixel) are drawn as they are; the rest, NaN at w = 0
+    // included, may take any value here: they are clipped in double or not drawn.
+    const T limit = splat<T>(0x1p30f);
+    const auto snap = [&](T s) { return int_lanes(min_lanes(limit, max_lanes(-limit, nearest_lanes(s)))); };
+    const auto sx = snap(x * splat<T>(kSubpixel)), sy = snap(y * splat<T>(kSubpixel));
     store(v, select_lanes(front, sx, decltype(sx){}), select_lanes(front, sy, decltype(sy){}),
           select_lanes(front, depth, zero), select_lanes(front, iw, zero));
   }

@@ -130,6 +130,16 @@ class HeaderReader {
     return false;
   }
 
+  // Names go into every later message about their element or property, so they
+  // must be printable ASCII, as PLY's header is; any other byte is refused here,
+  // quoted, rather than carried raw into messages (a NUL would cut one short).
+  bool printable(const char* what, const std::string& name) {
+    for (const unsigned char c : name)
+      if (c < 0x21 || c > 0x7e)
+        return fail(std::string(what) + " name " + text::quoted(name) + " is not printable ASCII");
+    return true;
+  }
+
   bool format(text::Tokens& tokens, bool& have_format) {
     if (have_format) return fail("a second 'format' line");
     const std::string_view name = tokens.next(), version = tokens.next();
@@ -149,6 +159,7 @@ class HeaderReader {
     const std::string_view count = tokens.next();
     int64_t n = 0;
     if (e.name.empty() || count.empty()) return fail("'element' needs a name and a count");
+    if (!printable("element", e.name)) return false;
     if (text::parse_integer(count, n) != Number::ok || n < 0)
       return fail("element " + e.name + " has count " + text::quoted(count) + ", not a count");
     for (const Element& other : l_.elements)
@@ -175,6 +186,7 @@ class HeaderReader {
     if (!find_type(type, p.type)) return fail("unknown property type " + text::quoted(type));
     p.name = std::string(tokens.next());
     if (p.name.empty()) return fail("'property' needs a type and a name");
+    if (!printable("property", p.name)) return false;
     if (!tokens.done()) return fail("unexpected " + text::quoted(tokens.rest()) + " after the property name");
     Element& e = l_.elements.back();
     for (const Property& other : e.properties)
@@ -431,9 +443,10 @@ class BodyReader {
     if (l_.uvs) mesh_.uvs.resize(2 * n);
     for (const Element& e : l_.elements)
       if (e.name == "face") mesh_.indices.reserve(3 * size_t(e.count));  // most faces are triangles
-    // Where each role's value goes: stream, and component within the vertex.
+    // Where each role's value goes: stream, and component within the vertex. A
+    // stream the file does not give is empty, and no property plays its roles.
     auto at = [&](Role r, std::vector<float>& stream, unsigned stride, unsigned component) {
-      slot_[unsigned(r)] = {stream.data() + component, stride};
+      if (!stream.empty()) slot_[unsigned(r)] = {stream.data() + component, stride};
     };
     for (unsigned c = 0; c < 3; ++c) {
       at(Role(unsigned(Role::x) + c), mesh_.positions, 3, c);

@@ -308,7 +308,7 @@ export class StageFrame {
     const length = this.lengthOf(name);
     const field = FIELD[name];
     const views = this as unknown as Record<string, unknown>; // the stream's field, by its name in FIELD
-    if (!moved && ptr === this.pointers.get(name) && this.isView(views[field], KIND[name], ptr, length)) return;
+    if (!moved && ptr === this.pointers.get(name) && isView(views[field], KIND[name], this.memory, ptr, length)) return;
     this.pointers.set(name, ptr);
     views[field] = ptr ? this.view(KIND[name], ptr, length) : EMPTY[KIND[name]];
   }
@@ -342,7 +342,7 @@ export class StageFrame {
       w !== this.width ||
       h !== this.height ||
       colorPtr !== this.pointers.get('color' as StreamName) ||
-      !this.isView(this.color, 'u32', colorPtr, w * h)
+      !isView(this.color, 'u32', this.memory, colorPtr, w * h)
     ) {
       this.width = w;
       this.height = h;
@@ -440,16 +440,6 @@ export class StageFrame {
     }
   }
 
-  /** Whether a field still holds the view of the stream at ptr: a stage may have put
-   * something else there (null, a copy), which the next stage must not find. */
-  private isView(field: unknown, kind: 'f32' | 'u32' | 'i32', ptr: number, length: number): boolean {
-    if (!ptr) return field === EMPTY[kind];
-    const v = field as View;
-    return (
-      v instanceof EMPTY[kind].constructor && v.buffer === this.memory && v.byteOffset === ptr && v.length === length
-    );
-  }
-
   private view(kind: 'f32' | 'u32' | 'i32', ptr: number, length: number): View {
     const buf = this.m.HEAPU8.buffer;
     return kind === 'f32'
@@ -503,3 +493,11 @@ const FIELD: Record<StreamName, string> = {
   listColor: 'listColors',
   listUV: 'listUVs',
 };
+
+/** Whether a field still holds the view of the stream at ptr: a stage may have put
+ * something else there (null, a copy), which the next stage must not find. */
+function isView(field: unknown, kind: keyof typeof EMPTY, memory: ArrayBufferLike | null, ptr: number, length: number) {
+  if (!ptr) return field === EMPTY[kind];
+  const v = field as View;
+  return v instanceof EMPTY[kind].constructor && v.buffer === memory && v.byteOffset === ptr && v.length === length;
+}
