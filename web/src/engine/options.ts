@@ -6,12 +6,13 @@
 // bad option reads the same wherever it came from (house rule 4).
 //
 // TypeScript checks names and shapes: known keys, one of the listed names, true or
-// false, finite numbers where numbers go, [x, y, z] where a vector goes. The C API
-// checks every value again (sizes, ranges, lights, a camera that can see) with its
-// own messages. Two kinds of value are checked here as well: the background, which
-// is packed into one RGBA8 number before the C API sees it, and the camera's
-// numbers, because the page's orbit controls take the camera over at once and
-// carry on from it.
+// false, finite numbers (as 32-bit floats) where numbers go, [x, y, z] where a
+// vector goes. The C API checks every value again (sizes, ranges, lights, a camera
+// that can see) with its own messages. Two kinds of value are checked here as well:
+// the background, which is packed into one RGBA8 number before the C API sees it,
+// and the camera's numbers and aim (the eye off the target, up across the view),
+// because the page's orbit controls take the camera over at once and carry on
+// from it. The canvas's size range is window.easel's to check (checkSize).
 import { firstFew } from './words';
 
 export const SHADINGS = ['wireframe', 'flat', 'gouraud', 'phong', 'textured', 'bump'] as const;
@@ -101,6 +102,19 @@ export function oneOf(what: string, value: unknown, names: readonly string[]): n
   return i;
 }
 
+/** The most pixels a side of the canvas may have (easel_set_size in the C API). */
+export const MAX_SIDE = 4096;
+
+/** Throws when width or height is outside 1 to MAX_SIDE, naming it. The render
+ * thread leaves this to the C API, whose message names the size as a whole. */
+export function checkSize(o: Options): void {
+  for (const key of ['width', 'height'] as const) {
+    const v = o[key];
+    if (v !== undefined && !(Number.isInteger(v) && v >= 1 && v <= MAX_SIDE))
+      fail(key, v, `a whole number of pixels from 1 to ${MAX_SIDE}`);
+  }
+}
+
 /** Throws on the first option with an unknown name or the wrong shape, naming it,
  * its value and what it may be. Options left undefined are not there. */
 export function checkOptions(o: Options): void {
@@ -131,6 +145,7 @@ export function checkOptions(o: Options): void {
     if (c.orthoHeight !== undefined && !(c.orthoHeight >= 0))
       fail('camera.orthoHeight', c.orthoHeight, '0 (fit to fovY) or a positive number');
     if (c.projection !== undefined) oneOf('camera.projection', c.projection, PROJECTIONS);
+    cameraCanSee(c);
   }
   if (o.texture !== undefined) {
     record('texture', o.texture, TEXTURE_KEYS, 'the texture options are');
@@ -189,10 +204,35 @@ function vec3(what: string, value: unknown, form = '[x, y, z]'): void {
   if (!(Array.isArray(value) && value.length === 3 && value.every(Number.isFinite))) {
     fail(what, value, `three finite numbers ${form}`);
   }
+  if (!value.every(isFloat)) fail(what, value, `three numbers ${form} ${FLOAT_RANGE}`);
 }
 
 function number(what: string, value: unknown): void {
   if (value !== undefined && !Number.isFinite(value)) fail(what, value, 'a finite number');
+  if (value !== undefined && !isFloat(value)) fail(what, value, `a number ${FLOAT_RANGE}`);
+}
+
+// The pipeline keeps numbers as 32-bit floats: 1e39 is finite here and infinite there.
+const FLOAT_RANGE = 'within ±3.4e38 (the range of a 32-bit float)';
+const isFloat = (v: unknown) => Number.isFinite(Math.fround(v as number));
+
+/** The eye away from the target, and up not along the line between them: a camera
+ * the C API can aim (easel_set_camera makes the same test, in float). */
+function cameraCanSee(c: CameraOptions): void {
+  const d = [0, 1, 2].map((i) => Math.fround(c.target[i]) - Math.fround(c.eye[i]));
+  if (!(Math.hypot(...d) > 0)) {
+    throw new Error(
+      `camera.target: ${show(c.target)} is the same point as camera.eye; the target must be a point other than the eye`,
+    );
+  }
+  const u = c.up ?? [0, 1, 0];
+  const across = [d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0]];
+  if (!(Math.hypot(...across) > 1e-6 * Math.hypot(...d) * Math.hypot(...u))) {
+    const which = c.up ? '' : ' (the default)';
+    throw new Error(
+      `camera.up: ${show(u)}${which} is zero or parallel to the view direction from camera.eye to camera.target; up must point across it`,
+    );
+  }
 }
 
 /** A value as a message shows it: strings quoted, NaN and Infinity as themselves. */

@@ -11,6 +11,9 @@ export const CODE_FORMAT = 'easel-code';
 export const CODE_VERSION = 1;
 /** A stage's text longer than this is not code a student typed. */
 export const MAX_SOURCE_CHARS = 1_000_000;
+/** A code file bigger than this is not one: six stages of MAX_SOURCE_CHARS each
+ * take 6 MB (12 MB in two-byte characters). Refused before it is read. */
+export const MAX_CODE_FILE_BYTES = 16 * 2 ** 20;
 
 export type CodeByTab = Partial<Record<TabName, string>>;
 

@@ -27,7 +27,7 @@ import {
   type ShownError,
   type TabStatus,
 } from './status';
-import { AutoSaver, loadCode, type KeyValueStore } from './storage';
+import { AutoSaver, browserStorage, loadCode, storageProblem, type KeyValueStore } from './storage';
 import { checkSource } from './syntax';
 import { TABS, isStage, type TabName } from './tabs';
 
@@ -88,6 +88,10 @@ class CodePanel implements PanelHandle {
   private readonly banner: HTMLElement;
   private readonly bannerText: HTMLElement;
   private readonly note: HTMLElement;
+  private readonly saving: HTMLElement;
+  /** Why saving is off: the store refused to be read, or a tab's last save failed. */
+  private storageOff: string | null;
+  private readonly unsaved = new Map<TabName, string>();
   private readonly switcher: HTMLElement;
   private readonly mineRadio: HTMLInputElement;
   private readonly referenceRadio: HTMLInputElement;
@@ -104,9 +108,10 @@ class CodePanel implements PanelHandle {
   ) {
     this.lab = opts.lab ?? 'demo';
     this.starters = opts.starters;
-    const store = opts.storage ?? window.localStorage;
+    const store = opts.storage ?? browserStorage;
     this.ask = opts.confirm ?? ((m) => window.confirm(m));
-    this.saver = new AutoSaver(store, this.lab, (tab, problem) => problem && this.say(problem, 'problem'));
+    this.saver = new AutoSaver(store, this.lab, (tab, problem) => this.saved(tab, problem));
+    this.storageOff = storageProblem(store, this.lab);
 
     for (const tab of TABS) {
       const saved = loadCode(store, this.lab, tab);
@@ -182,6 +187,8 @@ class CodePanel implements PanelHandle {
       this.bannerText,
       dismiss,
     );
+    // Stays while saving is off, whatever else the panel says meanwhile.
+    this.saving = h('p', { class: 'code-saving', id: 'code-saving', role: 'status', hidden: true }, '');
     const editorBox = h('div', { class: 'code-editor', id: 'code-editor' });
     this.view = new EditorView({ state: this.states.get(this.current)!, parent: editorBox });
     this.message = h('button', {
@@ -225,6 +232,7 @@ class CodePanel implements PanelHandle {
       h('div', { class: 'code-toolbar' }, run, stop, reset, h('span', { class: 'spacer' }), this.switcher),
       this.statusLine,
       this.banner,
+      this.saving,
       editorBox,
       this.message,
       h(
@@ -262,6 +270,7 @@ class CodePanel implements PanelHandle {
       window.removeEventListener('pagehide', flush);
       window.removeEventListener('beforeunload', flush);
     });
+    this.showSaving();
     this.refresh();
   }
 
@@ -519,6 +528,22 @@ class CodePanel implements PanelHandle {
     this.saver.flush();
     this.say(importSummary(result, file.name), result.problems.length ? 'problem' : 'info');
     this.refresh();
+  }
+
+  /** A save's outcome: a failure is shown until that tab saves again. */
+  private saved(tab: TabName, problem: string | null): void {
+    if (problem) this.unsaved.set(tab, problem);
+    else {
+      this.unsaved.delete(tab);
+      this.storageOff = null; // the store took it after all
+    }
+    this.showSaving();
+  }
+
+  private showSaving(): void {
+    const text = [...this.unsaved.values()].pop() ?? this.storageOff;
+    this.saving.textContent = text ?? '';
+    this.saving.hidden = !text;
   }
 
   private say(text: string, tone: 'info' | 'problem' = 'info'): void {

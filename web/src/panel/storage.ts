@@ -13,6 +13,15 @@ export interface KeyValueStore {
 
 export const SAVE_DELAY_MS = 300;
 
+/** The browser's localStorage, looked up at each call: where the browser refuses the
+ * page its storage (site data blocked), even reading window.localStorage throws,
+ * and that must be a save that failed, not a page that failed to start. */
+export const browserStorage: KeyValueStore = {
+  getItem: (key) => window.localStorage.getItem(key),
+  setItem: (key, value) => window.localStorage.setItem(key, value),
+  removeItem: (key) => window.localStorage.removeItem(key),
+};
+
 export function storageKey(lab: string, tab: TabName): string {
   return `easel.code.${lab}.${tab}`;
 }
@@ -32,9 +41,29 @@ export function saveCode(store: KeyValueStore, lab: string, tab: TabName, text: 
     store.setItem(storageKey(lab, tab), text);
     return null;
   } catch (error) {
-    const reason = error instanceof Error ? error.message : String(error);
-    return `Could not save your ${tab} code in this browser (${reason}). Export it to a file to keep it.`;
+    return `Could not save your ${tab} code: ${refusal(error)}. Saving is off: ${KEEP_IT}`;
   }
+}
+
+/** Null when the store can be read; otherwise that saving is off, why, and what to do. */
+export function storageProblem(store: KeyValueStore, lab: string): string | null {
+  try {
+    store.getItem(storageKey(lab, 'raster'));
+    return null;
+  } catch (error) {
+    return `Saving is off: ${refusal(error)}. ${KEEP_IT[0].toUpperCase()}${KEEP_IT.slice(1)}`;
+  }
+}
+
+const KEEP_IT =
+  'your code stays in the editor while this page is open, but is not kept in this browser. Export it to a file (the Export button below the editor) to keep it.';
+
+/** What the browser's refusal means, in words, with its own name for it. */
+function refusal(error: unknown): string {
+  const name = error instanceof DOMException || error instanceof Error ? error.name : '';
+  if (name === 'QuotaExceededError') return 'this browser’s storage for the site is full (over its quota)';
+  if (name === 'SecurityError') return 'this browser does not let the site store anything (SecurityError)';
+  return `this browser refused to store it (${error instanceof Error ? error.message : String(error)})`;
 }
 
 export function clearCode(store: KeyValueStore, lab: string, tab: TabName): void {

@@ -6,7 +6,7 @@ import { SHAPES, STAGES, type MeshInput, type Stats } from '../engine/core';
 import { isShape } from '../engine/models';
 import { studentAutomation, type EaselStudent } from './student-automation';
 import { studentHost } from '../engine/page/student-host';
-import { checkOptions, type Options } from '../engine/options';
+import { checkOptions, checkSize, type Options } from '../engine/options';
 import {
   PROFILE_ROWS,
   profileOf,
@@ -131,6 +131,7 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
       const { demo } = need();
       try {
         checkOptions(options);
+        checkSize(options);
       } catch (error) {
         throw new Error(`set: ${(error as Error).message}`);
       }

@@ -5,17 +5,17 @@ import type { Presenter } from '../engine/page/present';
 import type { InitInfo, LoadResult } from '../engine/protocol';
 import { SHAPES, type MeshInput } from '../engine/core';
 import type { Renderer } from '../engine/page/renderer';
-import type { Options } from '../engine/options';
+import { MAX_SIDE, type Options } from '../engine/options';
 import { formatCount, h } from './dom';
 import { ErrorBox } from './error-box';
 import { BenchmarksView } from './benchmarks/view';
-import { acceptFileDrops } from './file-drop';
+import { acceptFileDrops, acceptPageDrops } from './file-drop';
+import { materialNote, modelFileProblem } from './model-file';
 import { OrbitControls } from './orbit-controls';
 import { FrameBar } from './frame-bar';
 import { SettingsPanel, type SettingsModel, type SettingsState } from './settings-panel';
 
 const MIN_SIZE = 64;
-const MAX_SIZE = 4096;
 
 export class Demo {
   readonly renderer: Renderer;
@@ -86,6 +86,7 @@ export class Demo {
     this.settings.element.querySelector('footer')!.before(benchmarks.opener);
     root.append(benchmarks.element);
     acceptFileDrops(frame, (file) => void this.loadFile(file).catch(() => {}));
+    acceptPageDrops((file) => void this.loadFile(file).catch(() => {}));
 
     this.orbit = new OrbitControls(canvas);
     this.orbit.onChange = (camera) => void this.send({ camera });
@@ -110,9 +111,18 @@ export class Demo {
     return this.loaded('mesh', this.renderer.loadMesh(mesh));
   }
 
+  /** A file picked or dropped: refused here when the page can tell it is no model
+   * (too big, an image, another format); otherwise the loaders read it. */
   async loadFile(file: File): Promise<LoadResult> {
-    const bytes = new Uint8Array(await file.arrayBuffer());
-    return this.loaded(file.name, this.renderer.loadBytes(bytes, file.name));
+    let note = '';
+    const loading = async () => {
+      const problem = await modelFileProblem(file);
+      if (problem) throw new Error(problem);
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      note = materialNote(bytes);
+      return this.renderer.loadBytes(bytes, file.name);
+    };
+    return this.loaded(file.name, loading(), () => note);
   }
 
   /** Options from window.easel (checked there, before they are sent) or from the
@@ -166,13 +176,16 @@ export class Demo {
     if (Object.keys(options).length) void this.set(options);
   }
 
-  private async loaded(label: string, loading: Promise<LoadResult>): Promise<LoadResult> {
+  /** Shows a load's outcome: the model's counts and any note about it, or the error
+   * (the previous model and its note stay). */
+  private async loaded(label: string, loading: Promise<LoadResult>, note = () => ''): Promise<LoadResult> {
     try {
       const result = await loading;
       this.state.model = label;
       this.settings.update({ model: label });
       this.settings.setModelInfo(
         `${formatCount(result.triangles)} triangles · ${formatCount(result.vertices)} vertices`,
+        note(),
       );
       this.errors.hide();
       this.orbit.fit(result.bounds);
@@ -209,7 +222,7 @@ export class Demo {
     const style = getComputedStyle(this.viewport);
     const padX = parseFloat(style.paddingLeft) + parseFloat(style.paddingRight);
     const padY = parseFloat(style.paddingTop) + parseFloat(style.paddingBottom);
-    const clamp = (v: number) => Math.max(MIN_SIZE, Math.min(MAX_SIZE, Math.floor(v)));
+    const clamp = (v: number) => Math.max(MIN_SIZE, Math.min(MAX_SIDE, Math.floor(v)));
     // The frame-rate bar above the picture and the camera keys below it, each with the stage's gap.
     const around = [...this.viewport.querySelectorAll<HTMLElement>('.stage > :not(.frame)')].reduce(
       (sum, e) => sum + e.offsetHeight + 12,

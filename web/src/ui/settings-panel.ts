@@ -57,6 +57,7 @@ export class SettingsPanel {
   private readonly modelSelect: HTMLSelectElement;
   private readonly customOption: HTMLOptionElement;
   private readonly modelInfo: HTMLElement;
+  private readonly modelNote: HTMLElement;
   private readonly sizeSelect: HTMLSelectElement;
   private readonly customSize: HTMLOptionElement;
   private readonly debugSelect: HTMLSelectElement;
@@ -96,6 +97,7 @@ export class SettingsPanel {
     const openButton = h('button', { type: 'button', class: 'button', id: 'open-file' }, 'Open OBJ/PLY…');
     openButton.addEventListener('click', () => this.fileInput.click());
     this.modelInfo = h('div', { class: 'hint', id: 'model-info' }, '');
+    this.modelNote = h('div', { class: 'hint model-note', id: 'model-note', role: 'status', hidden: true }, '');
 
     this.debugSelect = h('select', { id: 'debug', 'aria-label': 'Debug view' });
     for (const d of DEBUG_VIEWS) this.debugSelect.append(h('option', { value: d }, DEBUG_LABELS[d]));
@@ -131,6 +133,7 @@ export class SettingsPanel {
         h('div', { class: 'row' }, this.modelSelect),
         h('div', { class: 'row' }, openButton, this.fileInput),
         this.modelInfo,
+        this.modelNote,
       ),
       section(
         'Shading',
@@ -211,8 +214,11 @@ export class SettingsPanel {
     }
   }
 
-  setModelInfo(text: string): void {
+  /** The model's counts, and a note about how it was read ('' for none). */
+  setModelInfo(text: string, note = ''): void {
     this.modelInfo.textContent = text;
+    this.modelNote.textContent = note;
+    this.modelNote.hidden = !note;
   }
 
   private radioGroup(name: 'shading' | 'raster', items: Array<[string, string]>, columns: number): HTMLElement {

@@ -15,15 +15,17 @@ interface Store {
   setItem(key: string, value: string): void;
 }
 
+// localStorage looked up at each call: where the browser refuses the page its
+// storage, reading the property throws, and the panels must fold all the same.
+const pageStore: Store = {
+  getItem: (key) => window.localStorage.getItem(key),
+  setItem: (key, value) => window.localStorage.setItem(key, value),
+};
+
 export const foldKey = (side: Side) => `easel.folded.${side}`;
 
 /** Gives `panel` a button that folds it, on `app` as the class folded-<side>. */
-export function makeFoldable(
-  app: HTMLElement,
-  panel: HTMLElement,
-  side: Side,
-  store: Store = window.localStorage,
-): void {
+export function makeFoldable(app: HTMLElement, panel: HTMLElement, side: Side, store: Store = pageStore): void {
   const arrow = h('span', { class: 'fold-arrow', 'aria-hidden': 'true' });
   const button = h(
     'button',
