@@ -554,14 +554,7 @@ describe('malformed files are refused with the place and the reason', () => {
       utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n'),
       /^OBJ line 4: face index 0 is invalid \(OBJ counts from 1\)$/,
     );
-    expectRefused(
-      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n'),
-      /^OBJ line 5: texture coordinate index 2 is out of range \(the file has 1 texture coordinates/,
-    );
-    expectRefused(
-      utf8('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n'),
-      /^OBJ line 4: normal index 1 is out of range \(the file has no normals before this line\)$/,
-    );
+    // A vt or vn out of range is not refused: it loads with a warning (obj-robust.test.ts).
     for (const format of ['ascii', 'binary_big_endian'] as const) {
       expectRefused(
         tinyPly(format, quad, [[0, 1, 7]]),

@@ -49,7 +49,8 @@ namespace {
 Pipeline g_pipeline;
 Scene& g_scene = g_pipeline.scene;
 std::string g_error;
-int g_lastStage = -2;  // -2: between frames; -1: frame begun, no stage run yet
+std::string g_warnings;  // of the last load that succeeded
+int g_lastStage = -2;    // -2: between frames; -1: frame begun, no stage run yet
 
 int fail(std::string message) {
   g_error = std::move(message);
@@ -112,6 +113,7 @@ EXPORT int easel_load_shape(const char* name, int tessellation) {
   Mesh mesh;
   if (!make_shape(name, tessellation, mesh)) return fail(std::string("unknown shape '") + name + "'");
   g_scene.setSingle(std::move(mesh));
+  g_warnings.clear();
   return 0;
 }
 
@@ -122,8 +124,12 @@ EXPORT int easel_load_model(const uint8_t* bytes, uint32_t size) {
   LoadError error;
   if (!load_model(bytes, size, mesh, error)) return fail(error.message);
   g_scene.setSingle(std::move(mesh));
+  g_warnings.clear();
+  for (const std::string& w : error.warnings) g_warnings += (g_warnings.empty() ? "" : "\n") + w;
   return 0;
 }
+
+EXPORT const char* easel_last_warnings() { return g_warnings.c_str(); }
 
 EXPORT uint32_t easel_mesh_vertex_count() { return uint32_t(current_mesh().vertexCount()); }
 EXPORT uint32_t easel_mesh_triangle_count() { return uint32_t(current_mesh().triangleCount()); }
@@ -172,6 +178,7 @@ EXPORT int easel_load_mesh(const float* positions, uint32_t vertices, const uint
   if (normals) mesh.normals.assign(normals, normals + size_t(vertices) * 3);
   if (colors) mesh.colors.assign(colors, colors + size_t(vertices) * 3);
   g_scene.setSingle(std::move(mesh));
+  g_warnings.clear();
   return 0;
 }
 

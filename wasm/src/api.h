@@ -80,6 +80,10 @@ const char* easel_last_error(void);
 // ---- The scene: shapes, models, meshes and objects ---------------------------
 int easel_load_shape(const char* name, int tessellation);
 int easel_load_model(const uint8_t* bytes, uint32_t size);
+// What the last load that succeeded passed over (an OBJ face naming a normal or
+// texture coordinate the file lacks, say), one warning a line; "" when none, and
+// after a shape or a mesh.
+const char* easel_last_warnings(void);
 uint32_t easel_mesh_vertex_count(void);
 uint32_t easel_mesh_triangle_count(void);
 const float* easel_mesh_positions(void);

@@ -892,7 +892,7 @@ void bad_input() {
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n",
       "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
       "v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/5 2/1 3/1\n",
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n",
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n",
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n",
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/mesh.h"
 
@@ -13,6 +14,9 @@ namespace easel {
 
 struct LoadError {
   std::string message;  // e.g. "OBJ line 12: face index 40 is out of range (1..35)"
+  // What a load that succeeded passed over, one a line, e.g. "OBJ line 9: normal
+  // index 5 is out of range (...); its normals are computed from the faces instead".
+  std::vector<std::string> warnings;
 };
 
 // Detects the format from the bytes (gzip magic, "ply" header, else OBJ).

@@ -1,6 +1,6 @@
-// Wavefront OBJ: "v x y z", "vt u v", "vn x y z" and "f" lines, polygons fanned
-// into triangles. Every other statement (o, g, s, usemtl, mtllib, l, p, comments)
-// is read past.
+// Wavefront OBJ: "v x y z", "vt u v", "vn x y z" and "f" lines, polygons cut into
+// triangles by ear clipping (triangulate.h). Every other statement (o, g, s, usemtl,
+// mtllib, l, p, comments) is read past.
 //
 // OBJ numbers positions, texture coordinates and normals separately, and a face
 // corner names one of each ("7/3/5"). The mesh has one index per vertex, so each
@@ -11,13 +11,16 @@
 // vt (or vn), the mesh has no uvs (or normals): filling in a made-up value would
 // texture or light those faces wrongly, while a missing normal stream is simply
 // recomputed by the pipeline. Vertex colours ("v x y z r g b", r g b in 0..1)
-// likewise count only if every vertex has them.
-#include <algorithm>
+// likewise count only if every vertex has them. A corner that names a vt or vn the
+// file does not define lacks it the same way, and the load warns, naming the first
+// such line (as tinyobjloader and three.js's OBJLoader do); a position that is not
+// defined refuses the file.
 #include <string>
 #include <vector>
 
 #include "scene/formats.h"
 #include "scene/parse.h"
+#include "scene/triangulate.h"
 
 namespace easel {
 namespace {
@@ -31,6 +34,7 @@ struct ObjLists {
   std::vector<float> positions, colors, uvs, normals;
   std::vector<uint32_t> corners;  // (v, vt, vn) per triangle corner, 0-based, kAbsent if not given
   size_t face_corners = 0, with_uv = 0, with_normal = 0;
+  std::string undefined_uv, undefined_normal;  // the first corner naming one the file lacks
 };
 
 class ObjReader {
@@ -52,6 +56,13 @@ class ObjReader {
     }
     if (d_.corners.empty()) return fail_file("the file has no faces ('f' lines), so no triangles");
     return true;
+  }
+
+  // What the reader passed over, one line each.
+  void warnings(std::vector<std::string>& out) const {
+    if (!d_.undefined_uv.empty()) out.push_back(d_.undefined_uv + "; the model has no texture coordinates");
+    if (!d_.undefined_normal.empty())
+      out.push_back(d_.undefined_normal + "; its normals are computed from the faces instead");
   }
 
  private:
@@ -113,24 +124,23 @@ class ObjReader {
     return true;
   }
 
-  // A polygon c0 c1 ... becomes the fan (c0, c1, c2), (c0, c2, c3), ...
+  // A polygon of n corners becomes its n - 2 triangles.
   bool face(text::Tokens& tokens) {
-    uint32_t first[3], previous[3], c[3];
-    size_t n = 0;
-    for (; !tokens.done(); ++n) {
+    face_.clear();
+    points_.clear();
+    for (uint32_t c[3]; !tokens.done();) {
       if (!corner(tokens.next(), c)) return false;
       d_.with_uv += c[1] != kAbsent;
       d_.with_normal += c[2] != kAbsent;
-      if (n == 0) std::copy(c, c + 3, first);
-      if (n >= 2) {
-        if (d_.corners.size() / 9 == kMaxTriangles) return fail(limit("triangles", kMaxTriangles));
-        d_.corners.insert(d_.corners.end(), first, first + 3);
-        d_.corners.insert(d_.corners.end(), previous, previous + 3);
-        d_.corners.insert(d_.corners.end(), c, c + 3);
-      }
-      std::copy(c, c + 3, previous);
+      face_.insert(face_.end(), c, c + 3);
+      points_.insert(points_.end(), &d_.positions[3 * c[0]], &d_.positions[3 * c[0]] + 3);
     }
+    const size_t n = face_.size() / 3;
     if (n < 3) return fail("a face needs at least 3 vertices (found " + std::to_string(n) + ")");
+    if (d_.corners.size() / 9 + (n - 2) > kMaxTriangles) return fail(limit("triangles", kMaxTriangles));
+    triangles_.clear();
+    triangulator_.triangulate(points_.data(), n, triangles_);
+    for (uint32_t t : triangles_) d_.corners.insert(d_.corners.end(), &face_[3 * t], &face_[3 * t] + 3);
     d_.face_corners += n;
     return true;
   }
@@ -151,9 +161,10 @@ class ObjReader {
       return bad_corner(token);
     out[1] = out[2] = kAbsent;
     return index(token, field[0], d_.positions.size() / 3, "face index", "vertices", out[0]) &&
-           (field[1].empty() ||
-            index(token, field[1], d_.uvs.size() / 2, "texture coordinate index", "texture coordinates", out[1])) &&
-           (field[2].empty() || index(token, field[2], d_.normals.size() / 3, "normal index", "normals", out[2]));
+           (field[1].empty() || index(token, field[1], d_.uvs.size() / 2, "texture coordinate index",
+                                      "texture coordinates", out[1], &d_.undefined_uv)) &&
+           (field[2].empty() ||
+            index(token, field[2], d_.normals.size() / 3, "normal index", "normals", out[2], &d_.undefined_normal));
   }
 
   bool bad_corner(std::string_view token) {
@@ -162,8 +173,11 @@ class ObjReader {
 
   // An index counts from 1, or back from the last one defined when negative.
   // Only what earlier lines defined can be named, as every OBJ writer does it.
+  // Out of range, an index refuses the file, unless `undefined` is given (for vt
+  // and vn): then the corner lacks that attribute, and the first such line is kept
+  // there for the warning.
   bool index(std::string_view token, std::string_view field, size_t count, const char* what, const char* things,
-             uint32_t& out) {
+             uint32_t& out, std::string* undefined = nullptr) {
     int64_t i = 0;
     const Number status = text::parse_integer(field, i);
     if (status != Number::ok && status != Number::out_of_range) return bad_corner(token);
@@ -180,7 +194,11 @@ class ObjReader {
     const std::string range = n == 0 ? std::string("(the file has no ") + things + " before this line)"
                                      : "(the file has " + std::to_string(n) + " " + things + " before this line: 1.." +
                                            std::to_string(n) + ", or -1..-" + std::to_string(n) + " counting back)";
-    return fail(std::string(what) + " " + std::string(field) + " is out of range " + range);
+    const std::string why = std::string(what) + " " + std::string(field) + " is out of range " + range;
+    if (!undefined) return fail(why);
+    if (undefined->empty()) *undefined = "OBJ line " + std::to_string(line_) + ": " + why;
+    out = kAbsent;
+    return true;
   }
 
   static std::string limit(const char* things, uint64_t max) {
@@ -190,6 +208,12 @@ class ObjReader {
   ObjLists& d_;
   LoadError& error_;
   size_t line_ = 0;
+  // One face at a time, kept between faces so that they allocate only for the
+  // largest: its corners' triples, their positions, its triangles as corner numbers.
+  std::vector<uint32_t> face_;
+  std::vector<float> points_;
+  std::vector<uint32_t> triangles_;
+  Triangulator triangulator_;
 };
 
 // One mesh vertex per distinct corner triple, found with an open-addressing hash
@@ -260,7 +284,9 @@ void build_mesh(ObjLists& d, Mesh& mesh) {
 
 bool load_obj(const char* text, size_t size, Mesh& out, LoadError& error) {
   ObjLists lists;
-  if (!ObjReader(lists, error).read(text, size)) return false;
+  ObjReader reader(lists, error);
+  if (!reader.read(text, size)) return false;
+  reader.warnings(error.warnings);
   build_mesh(lists, out);
   return true;
 }

@@ -132,10 +132,12 @@ export class EaselCore {
     return this.meshCounts();
   }
 
-  /** OBJ or PLY bytes, plain or gzip. Throws with the loader's message; the scene is unchanged then. */
-  loadModel(bytes: Uint8Array): { vertices: number; triangles: number } {
+  /** OBJ or PLY bytes, plain or gzip. Throws with the loader's message; the scene is unchanged then.
+   * The warnings name what the loader passed over (an OBJ face naming normals the file lacks, say). */
+  loadModel(bytes: Uint8Array): { vertices: number; triangles: number; warnings: string[] } {
     this.check(this.withBytes(bytes, (p, n) => this.module._easel_load_model(p, n)));
-    return this.meshCounts();
+    const warnings = this.module.UTF8ToString(this.module._easel_last_warnings());
+    return { ...this.meshCounts(), warnings: warnings ? warnings.split('\n') : [] };
   }
 
   loadMesh(mesh: MeshInput): { vertices: number; triangles: number } {

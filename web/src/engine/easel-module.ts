@@ -22,6 +22,7 @@ export interface EaselModule {
   // The scene: shapes, models, meshes and objects
   _easel_load_shape(name: Pointer, tessellation: number): number;
   _easel_load_model(bytes: Pointer, size: number): number;
+  _easel_last_warnings(): Pointer;
   _easel_mesh_vertex_count(): number;
   _easel_mesh_triangle_count(): number;
   _easel_mesh_positions(): Pointer;

@@ -17,6 +17,8 @@ export interface Bounds {
 export interface LoadResult {
   vertices: number;
   triangles: number;
+  /** What the loader passed over in a model file, one sentence each; [] for shapes and meshes. */
+  warnings: string[];
   bounds?: Bounds;
 }
 

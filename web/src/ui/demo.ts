@@ -176,8 +176,8 @@ export class Demo {
     if (Object.keys(options).length) void this.set(options);
   }
 
-  /** Shows a load's outcome: the model's counts and any note about it, or the error
-   * (the previous model and its note stay). */
+  /** Shows a load's outcome: the model's counts and any note about it (the page's
+   * own, then the loader's warnings), or the error (the previous model and its notes stay). */
   private async loaded(label: string, loading: Promise<LoadResult>, note = () => ''): Promise<LoadResult> {
     try {
       const result = await loading;
@@ -185,7 +185,7 @@ export class Demo {
       this.settings.update({ model: label });
       this.settings.setModelInfo(
         `${formatCount(result.triangles)} triangles · ${formatCount(result.vertices)} vertices`,
-        note(),
+        [note(), ...result.warnings].filter((line) => line !== ''),
       );
       this.errors.hide();
       this.orbit.fit(result.bounds);

@@ -214,11 +214,11 @@ export class SettingsPanel {
     }
   }
 
-  /** The model's counts, and a note about how it was read ('' for none). */
-  setModelInfo(text: string, note = ''): void {
+  /** The model's counts, and notes about how it was read, one a line (none: no notes). */
+  setModelInfo(text: string, notes: string[] = []): void {
     this.modelInfo.textContent = text;
-    this.modelNote.textContent = note;
-    this.modelNote.hidden = !note;
+    this.modelNote.replaceChildren(...notes.map((note) => h('div', {}, note)));
+    this.modelNote.hidden = notes.length === 0;
   }
 
   private radioGroup(name: 'shading' | 'raster', items: Array<[string, string]>, columns: number): HTMLElement {

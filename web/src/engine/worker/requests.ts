@@ -342,10 +342,10 @@ export class Requests {
     return this.withBounds(result);
   }
 
-  /** The load's counts, and the scene's bounds for fitting the camera. */
-  private withBounds(result: { vertices: number; triangles: number }): LoadResult {
+  /** The load's counts and warnings, and the scene's bounds for fitting the camera. */
+  private withBounds(result: { vertices: number; triangles: number; warnings?: string[] }): LoadResult {
     const b = this.core!.bounds();
-    return { ...result, bounds: { min: b.slice(0, 3), max: b.slice(3, 6) } };
+    return { warnings: [], ...result, bounds: { min: b.slice(0, 3), max: b.slice(3, 6) } };
   }
 
   // Models without a texture of their own get a procedural one: a checker board to
