@@ -76,6 +76,14 @@ await attempt('caches', async () => {
   await cache.add(other + '/cache');
   return (await cache.match(other + '/cache')).text();
 });
+await attempt('indexedDB', () => wait((resolve, reject) => {
+  const open = indexedDB.open('easel');
+  open.onsuccess = () => resolve('opened');
+  open.onerror = () => reject(new Error('IndexedDB error'));
+}));
+await attempt('BroadcastChannel', () => new BroadcastChannel('easel').name);
+// The page itself: its DOM and its storage are not in the render thread at all.
+tries.page = [typeof document, typeof window, typeof localStorage, typeof sessionStorage].join(' ');
 throw new Error(JSON.stringify(tries));
 export default function raster(frame) {}
 `;
@@ -199,8 +207,15 @@ for (const way of WAYS) {
           'fetch',
           'fetch(Request)',
           'importScripts',
+          'indexedDB',
+          'BroadcastChannel',
+          'page',
         ].sort(),
       );
+      expect(got.page, 'document, window, localStorage, sessionStorage').toBe(
+        'undefined undefined undefined undefined',
+      );
+      delete got.page;
       for (const [how, what] of Object.entries(got)) {
         expect(what, how).toMatch(/^refused: /);
         expect(what, how).toContain(BLOCKED);

@@ -11,7 +11,8 @@
 //   ones that refuse any URL outside the site, and Workers made from Blobs, whose
 //   text nothing here has seen;
 // - the ones that reach a host with no URL of the site (WebSocket, EventSource,
-//   WebTransport, the Cache API, FontFace) with ones that always refuse;
+//   WebTransport, the Cache API, FontFace), the site's other tabs (IndexedDB,
+//   BroadcastChannel) with ones that always refuse;
 // - the ways to run a string as code (eval, the Function constructors, setTimeout
 //   with a string), through which a module could write an import() no parser saw.
 // Static imports and import() are syntax, not calls: student-code.ts refuses them
@@ -102,24 +103,34 @@ function refusing(name: string, what: string, prototype: unknown): unknown {
   return refuse;
 }
 
-const NO_SITE_URL = ['WebSocket', 'WebSocketStream', 'EventSource', 'WebTransport', 'FontFace'];
+// BroadcastChannel reaches the site's other tabs, which nothing here talks to.
+const NO_SITE_URL = ['WebSocket', 'WebSocketStream', 'EventSource', 'WebTransport', 'FontFace', 'BroadcastChannel'];
 
 function removeHostConnections(scope: Global): void {
   for (const name of NO_SITE_URL) {
     if (name in scope)
       replace(scope, name, refusing(name, name, (scope[name] as { prototype?: object } | undefined)?.prototype));
   }
-  // caches.add(url) fetches, outside fetch(); nothing of the site's uses the Cache API.
-  if ('caches' in scope) {
-    for (let o: object | null = scope; o; o = Object.getPrototypeOf(o)) {
-      if (Object.hasOwn(o, 'caches')) {
-        Object.defineProperty(o, 'caches', {
-          get: () => {
-            throw blocked('the Cache API');
-          },
-          configurable: false,
-        });
-      }
+  // caches.add(url) fetches, outside fetch(); IndexedDB is the storage every tab of
+  // the site shares. Nothing of the site's uses either here.
+  for (const [name, what] of STORES) if (name in scope) refuseGetter(scope, name, what);
+}
+
+const STORES = [
+  ['caches', 'the Cache API'],
+  ['indexedDB', 'IndexedDB'],
+] as const;
+
+/** Makes reading `name` throw, wherever it is defined on `object` or its prototypes. */
+function refuseGetter(object: object, name: string, what: string): void {
+  for (let o: object | null = object; o; o = Object.getPrototypeOf(o)) {
+    if (Object.hasOwn(o, name)) {
+      Object.defineProperty(o, name, {
+        get: () => {
+          throw blocked(what);
+        },
+        configurable: false,
+      });
     }
   }
 }
