@@ -7,7 +7,8 @@
 // report (EASEL_E2E_JSON).
 import { defineConfig } from '@playwright/test';
 
-import { chromiumLaunchOptions, devPort, devURL, staticPort, staticURL } from './tests/e2e/fixtures';
+import { CHROMIUM } from './scripts/chromium.mjs';
+import { devPort, devURL, staticPort, staticURL } from './tests/e2e/fixtures';
 
 // For code that runs in the test processes without the fixtures (helpers, benches).
 process.env.EASEL_DEV_URL = devURL;
@@ -32,7 +33,7 @@ export default defineConfig({
   reporter: json ? [['list'], ['json', { outputFile: json }]] : [['list']],
   use: {
     browserName: 'chromium',
-    launchOptions: chromiumLaunchOptions,
+    launchOptions: CHROMIUM,
     baseURL: devURL,
     // A desktop window, where both of the demo's side panels start open;
     // tests/e2e/layout.spec.ts tries a laptop's sizes.

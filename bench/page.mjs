@@ -6,6 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
+import { CHROMIUM } from '../scripts/chromium.mjs';
 
 export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -69,16 +70,7 @@ async function openEasel(browser, url, viewport) {
 export async function withBenchPage({ port, viewport }, measure) {
   if (!fs.existsSync(path.join(root, 'dist/index.html'))) throw new Error('no dist/: run `npm run build` first');
   const { server, url } = await startPreview(port);
-  const browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: [
-      '--no-sandbox',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
+  const browser = await chromium.launch(CHROMIUM);
   try {
     let page = await openEasel(browser, url, viewport);
     const reopen = async () => {

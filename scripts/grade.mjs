@@ -26,21 +26,12 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
+import { CHROMIUM } from './chromium.mjs';
 import { csv, line, summary, writeReport } from './grade-report.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const EXIT = { allPass: 0, someFail: 1, usage: 2, broken: 3 };
 const PAGE_TIMEOUT_MS = 180_000; // far beyond any lab's checks, runaways included
-const CHROMIUM = {
-  executablePath: '/usr/bin/chromium',
-  args: [
-    '--no-sandbox',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--no-first-run',
-  ],
-};
 
 /** A path as the user would type it: relative when it is under the working folder. */
 function shown(file) {

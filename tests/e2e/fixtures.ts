@@ -13,29 +13,19 @@
 // - pageErrors collects uncaught page errors and console errors; a test can assert
 //   on it (expect(pageErrors).toEqual([])).
 import { test as base, expect, type Page } from '@playwright/test';
+import { CHROMIUM } from '../../scripts/chromium.mjs';
 
 export const devPort = Number(process.env.EASEL_DEV_PORT ?? 5173);
 export const staticPort = Number(process.env.EASEL_STATIC_PORT ?? 4180);
 export const devURL = `http://127.0.0.1:${devPort}`;
 export const staticURL = `http://127.0.0.1:${staticPort}`;
 
-export const chromiumLaunchOptions = {
-  executablePath: '/usr/bin/chromium',
-  args: [
-    '--no-sandbox',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--no-first-run',
-  ],
-};
-
 type TestFixtures = { pageErrors: string[] };
 type WorkerFixtures = { devURL: string; staticURL: string };
 
 export const test = base.extend<TestFixtures, WorkerFixtures>({
   // Fixed here, not an option, so no config or test can launch another browser.
-  launchOptions: [chromiumLaunchOptions, { scope: 'worker' }],
+  launchOptions: [CHROMIUM, { scope: 'worker' }],
   devURL: [devURL, { scope: 'worker', option: true }],
   staticURL: [staticURL, { scope: 'worker', option: true }],
   pageErrors: async ({ page }, use) => {
