@@ -60,7 +60,7 @@ describe('npm run grade, in a tree with no built site', () => {
     const tree = fs.mkdtempSync(path.join(os.tmpdir(), 'easel-grade-nodist-'));
     try {
       fs.mkdirSync(path.join(tree, 'scripts'));
-      for (const file of ['grade.mjs', 'grade-report.mjs'])
+      for (const file of ['grade.mjs', 'grade-report.mjs', 'chromium.mjs'])
         fs.copyFileSync(path.join(root, 'scripts', file), path.join(tree, 'scripts', file));
       fs.symlinkSync(path.join(root, 'node_modules'), path.join(tree, 'node_modules'));
       const submission = path.join(tree, 'alice.js');
