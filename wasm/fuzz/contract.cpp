@@ -27,10 +27,10 @@
 namespace {
 
 using easel::Frame;
+using easel::kStageNames;
 using easel::Stage;
 using easel::Stream;
 
-const char* const kStageNames[easel::kStageCount] = {"object", "world", "view", "screen", "raster"};
 const char* const kShapes[] = {"tetrahedron", "cube", "cylinder", "cone", "sphere", "torus"};
 
 // ---- The frame as the input sets it up ----------------------------------------

@@ -63,15 +63,27 @@ template <class T>
 T select_lanes(bool mask, T a, T b) {
   return mask ? a : b;
 }
-inline f4 select_lanes(i4 mask, f4 a, f4 b) { return f4((mask & i4(a)) | (~mask & i4(b))); }
-inline i4 select_lanes(i4 mask, i4 a, i4 b) { return (mask & a) | (~mask & b); }
+inline i4 select_lanes(i4 mask, i4 a, i4 b) {
+#ifdef __wasm_simd128__
+  return i4(wasm_v128_bitselect(v128_t(a), v128_t(b), v128_t(mask)));
+#else
+  return (mask & a) | (~mask & b);
+#endif
+}
+inline f4 select_lanes(i4 mask, f4 a, f4 b) { return f4(select_lanes(mask, i4(a), i4(b))); }
 
 // `bit` where the mask holds, 0 elsewhere.
 inline uint32_t bit_where(bool mask, uint32_t bit) { return mask ? bit : 0; }
 inline i4 bit_where(i4 mask, uint32_t bit) { return mask & int32_t(bit); }
 
 inline bool any_lane(bool mask) { return mask; }
-inline bool any_lane(i4 mask) { return (mask[0] | mask[1] | mask[2] | mask[3]) != 0; }
+inline bool any_lane(i4 mask) {
+#ifdef __wasm_simd128__
+  return wasm_v128_any_true(v128_t(mask));
+#else
+  return (mask[0] | mask[1] | mask[2] | mask[3]) != 0;
+#endif
+}
 
 // glm::max and glm::min in each lane: (x < y) ? y : x and (y < x) ? y : x.
 template <class T>
@@ -180,6 +192,16 @@ inline void store3(float* s, uint32_t v, const Vec3<f4>& p) {
   const f4 q[3] = {__builtin_shufflevector(xy, p.z, 0, 1, 4, 2), __builtin_shufflevector(yz, p.x, 0, 1, 6, 2),
                    __builtin_shufflevector(zx, p.y, 0, 3, 7, 2)};
   std::memcpy(s + 3 * v, q, sizeof q);
+}
+
+// Four vectors with x y z in lanes 0 to 2, one a point, dealt out to the x, y and z
+// of four lanes.
+inline Vec3<f4> transpose3(const f4 p[4]) {
+  const f4 xy01 = __builtin_shufflevector(p[0], p[1], 0, 4, 1, 5),
+           xy23 = __builtin_shufflevector(p[2], p[3], 0, 4, 1, 5);
+  const f4 z01 = __builtin_shufflevector(p[0], p[1], 2, 6, 3, 7), z23 = __builtin_shufflevector(p[2], p[3], 2, 6, 3, 7);
+  return {__builtin_shufflevector(xy01, xy23, 0, 1, 4, 5), __builtin_shufflevector(xy01, xy23, 2, 3, 6, 7),
+          __builtin_shufflevector(z01, z23, 0, 1, 4, 5)};
 }
 
 // body(lanes, v) for vertices [first, first + count): with lanes an f4 for v .. v + 3

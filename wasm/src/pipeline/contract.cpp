@@ -9,8 +9,6 @@ namespace easel {
 
 namespace {
 
-const char* kStageNames[kStageCount] = {"object", "world", "view", "screen", "raster"};
-
 // Collects the first failure, prefixed with the stage it followed.
 struct Report {
   std::string& message;

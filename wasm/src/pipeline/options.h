@@ -6,6 +6,8 @@ namespace easel {
 
 enum class Stage : int { Object = 0, World = 1, View = 2, Screen = 3, Raster = 4 };
 constexpr int kStageCount = 5;
+// The names docs/design.md gives the stages, used in every message about one.
+constexpr const char* kStageNames[kStageCount] = {"object", "world", "view", "screen", "raster"};
 
 enum class Shading : int { Wireframe = 0, Flat = 1, Gouraud = 2, Phong = 3, Textured = 4, Bump = 5 };
 // Raster variants in C++. The Canvas 2D baseline lives in the page and reads the

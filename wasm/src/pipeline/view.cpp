@@ -12,9 +12,6 @@ namespace easel {
 
 namespace {
 
-glm::vec3 vec(const float* a) { return {a[0], a[1], a[2]}; }
-glm::vec3 at(const Stream<float>& s, uint32_t v) { return vec(s.data() + 3 * v); }
-
 // Seen from the eye, a front face winds counter-clockwise: its normal points back
 // towards the eye. Perspective: the eye is at the origin; orthographic: along +z.
 template <class T>

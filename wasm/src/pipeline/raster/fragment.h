@@ -6,10 +6,14 @@
 //   triangle(v, id)  per-triangle setup: load the three vertices' attributes
 //   shade(b, z)      per pixel: b = screen-space barycentrics of v[0], v[1], v[2]
 //                    (they sum to 1), z = the interpolated window depth
+// or, for the shaders that light every pixel (kBatched), instead of shade()
+//   add(color, p, b) per pixel: the fragment's surface, lit later with three others
+//   finish(color)    after the last triangle: light the fragments still waiting
 // The rasterizers are templates over the shader (with_shader picks it once per
 // frame), so there is no virtual call and no switch per pixel.
 #pragma once
 #include <cstdint>
+#include <type_traits>
 
 #include <glm/glm.hpp>
 
@@ -24,6 +28,7 @@ namespace raster {
 // The overdraw view: count fragments, shade nothing (see write_fragment).
 struct OverdrawCount {
   static constexpr bool kCountOnly = true;
+  static constexpr bool kBatched = false;
   explicit OverdrawCount(const Frame&) {}
   void triangle(const uint32_t*, uint32_t) {}
   uint32_t shade(glm::vec3, float) const { return 0; }
@@ -31,6 +36,56 @@ struct OverdrawCount {
 
 struct ShaderBase {
   static constexpr bool kCountOnly = false;
+  static constexpr bool kBatched = false;
+};
+
+// What the lighting model needs at one fragment, in view space, each vector's x y z
+// in lanes 0 to 2.
+struct Surface {
+  f4 point, normal, albedo;  // normal: unit
+};
+
+// Up to four fragments waiting to be lit, each with its pixel and surface. The
+// lighting model runs on all four lanes at once (lighting.h), and each lane does the
+// one-lane code's IEEE operations in the same order, so every colour has the bits it
+// would have lit alone. Fragments are written in the order they came, so of two for
+// one pixel the later still wins.
+class LitBatch {
+ public:
+  bool add(int pixel, const Surface& s) {
+    pixels_[count_] = pixel;
+    point_[count_] = s.point, normal_[count_] = s.normal, albedo_[count_] = s.albedo;
+    return ++count_ == 4;
+  }
+  // Lights the waiting fragments into color. Lanes past the last hold an earlier
+  // batch's values; they are lit too, and nothing is written from them.
+  void light(uint32_t* color, const Material& m, const Lights& lights) {
+    if (count_ == 0) return;
+    const i4 c = pack_rgb(phong<f4>(transpose3(point_), transpose3(normal_), transpose3(albedo_), m, lights));
+    for (int k = 0; k < count_; ++k) color[pixels_[k]] = uint32_t(c[k]);
+    count_ = 0;
+  }
+
+ private:
+  f4 point_[4] = {}, normal_[4] = {}, albedo_[4] = {};
+  int pixels_[4] = {};
+  int count_ = 0;
+};
+
+// A shader that lights every pixel: Surf gives each fragment's surface, LitBatch
+// lights them four at a time.
+template <class Surf>
+struct LitPerPixel : ShaderBase {
+  static constexpr bool kBatched = true;
+  const Frame& f;
+  Surf surface;
+  LitBatch batch;
+  explicit LitPerPixel(const Frame& fr) : f(fr), surface(fr) {}
+  void triangle(const uint32_t* v, uint32_t id) { surface.triangle(v, id); }
+  void add(uint32_t* color, int p, glm::vec3 b) {
+    if (batch.add(p, surface.at(b))) batch.light(color, f.material, f.lights);
+  }
+  void finish(uint32_t* color) { batch.light(color, f.material, f.lights); }
 };
 
 // Flat: one lit colour per triangle, from the view stage.
@@ -46,7 +101,7 @@ struct FlatShader : ShaderBase {
 struct GouraudShader : ShaderBase {
   const Frame& f;
   Perspective persp;
-  Corner3 color;
+  CornerLanes color;
   explicit GouraudShader(const Frame& fr) : f(fr) {}
   void triangle(const uint32_t* v, uint32_t) {
     persp.load(f, v);
@@ -58,11 +113,11 @@ struct GouraudShader : ShaderBase {
 
 // Phong: light every pixel with the interpolated, renormalised normal. Albedo is
 // the material's, or the model's vertex colours when it has them.
-struct PhongShader : ShaderBase {
+struct PhongSurface {
   const Frame& f;
   Perspective persp;
-  Corner3 pos, nrm, albedo;
-  explicit PhongShader(const Frame& fr) : f(fr) {}
+  CornerLanes pos, nrm, albedo;
+  explicit PhongSurface(const Frame& fr) : f(fr) {}
   void triangle(const uint32_t* v, uint32_t) {
     persp.load(f, v);
     pos.load(f.position.data(), v);
@@ -70,18 +125,19 @@ struct PhongShader : ShaderBase {
     if (f.color.empty()) albedo.fill(f.material.albedo);
     else albedo.load(f.color.data(), v);
   }
-  uint32_t shade(glm::vec3 b, float) const {
+  Surface at(glm::vec3 b) const {
     glm::vec3 l = persp.weights(b);
-    return pack_rgb(phong(pos.at(l), glm::normalize(nrm.at(l)), albedo.at(l), f.material, f.lights));
+    return {pos.at(l), normalize_xyz(nrm.at(l)), albedo.at(l)};
   }
 };
+using PhongShader = LitPerPixel<PhongSurface>;
 
 // Textured: the texel at the interpolated uv, times the Gouraud-lit intensity
 // (white light, lit per vertex by the view stage).
 struct TexturedShader : ShaderBase {
   const Frame& f;
   Perspective persp;
-  Corner3 light;
+  CornerLanes light;
   Corner2 uv;
   explicit TexturedShader(const Frame& fr) : f(fr) {}
   void triangle(const uint32_t* v, uint32_t) {
@@ -93,7 +149,7 @@ struct TexturedShader : ShaderBase {
   uint32_t shade(glm::vec3 b, float) const {
     glm::vec3 l = persp.weights(b);
     glm::vec3 texel = f.texture ? sample(*f.texture, uv.at(l)) : glm::vec3(1.0f);
-    return pack_rgb(texel * light.at(l));
+    return pack_rgb(xyz_lanes(texel) * light.at(l));
   }
 };
 
@@ -107,14 +163,14 @@ constexpr float kBumpScale = 2.0f;
 // with t the direction of +u (the tangent stream) and b the direction of +v. b is
 // cross(n, t) or its opposite: a uv layout can be mirrored (v down the image, or
 // a texture flipped onto the mesh), so each triangle works out which way +v runs.
-struct BumpShader : ShaderBase {
+struct BumpSurface {
   const Frame& f;
   Perspective persp;
   Corner3 pos, nrm, tan;
   Corner2 uv;
   bool bumpy = false;
   float handedness = 1;  // b = handedness * cross(n, t)
-  explicit BumpShader(const Frame& fr) : f(fr) {}
+  explicit BumpSurface(const Frame& fr) : f(fr) {}
   void triangle(const uint32_t* v, uint32_t) {
     persp.load(f, v);
     pos.load(f.position.data(), v);
@@ -130,7 +186,7 @@ struct BumpShader : ShaderBase {
     glm::vec3 dPdv = (e2 * d1.x - e1 * d2.x) * (d1.x * d2.y - d2.x * d1.y);
     handedness = glm::dot(glm::cross(nrm.a[0], tan.a[0]), dPdv) < 0 ? -1.0f : 1.0f;
   }
-  uint32_t shade(glm::vec3 b, float) const {
+  Surface at(glm::vec3 b) const {
     glm::vec3 l = persp.weights(b);
     glm::vec3 n = glm::normalize(nrm.at(l));
     glm::vec2 st = f.texture ? uv.at(l) : glm::vec2(0.0f);
@@ -144,10 +200,10 @@ struct BumpShader : ShaderBase {
         n = glm::normalize(n - kBumpScale * (g.x * t + g.y * handedness * glm::cross(n, t)));
       }
     }
-    glm::vec3 albedo = f.texture ? sample(*f.texture, st) : f.material.albedo;
-    return pack_rgb(phong(pos.at(l), n, albedo, f.material, f.lights));
+    return {xyz_lanes(pos.at(l)), xyz_lanes(n), xyz_lanes(f.texture ? sample(*f.texture, st) : f.material.albedo)};
   }
 };
+using BumpShader = LitPerPixel<BumpSurface>;
 
 // Debug view: the z-buffer's value as a grey level, near bright (z = 0 white).
 // Window depth is what the z-buffer compares; under perspective it is 1/w-like,
@@ -193,7 +249,7 @@ struct TrianglesView : ShaderBase {
 // less: on equal depth the first triangle drawn keeps the pixel, in every run.
 // Returns whether the fragment was written.
 template <class S>
-inline bool write_fragment(const Framebuffer& t, const S& s, int p, float z, glm::vec3 b) {
+inline bool write_fragment(const Framebuffer& t, S& s, int p, float z, glm::vec3 b) {
   if constexpr (S::kCountOnly) {
     t.overdraw[p] += t.overdraw[p] != 0xffff;
     return true;
@@ -202,7 +258,8 @@ inline bool write_fragment(const Framebuffer& t, const S& s, int p, float z, glm
       if (!(z < t.depth[p])) return false;
       t.depth[p] = z;
     }
-    t.color[p] = s.shade(b, z);
+    if constexpr (S::kBatched) s.add(t.color, p, b);
+    else t.color[p] = s.shade(b, z);
     return true;
   }
 }
@@ -264,6 +321,7 @@ void draw_triangles(Frame& f, Draw&& draw) {
     const uint32_t n = uint32_t(f.drawIds.size());
     uint64_t written = 0;
     for (uint32_t i = 0; i < n; ++i) written += draw(f, shader, tris + 3 * i, f.drawIds[i]);
+    if constexpr (std::decay_t<decltype(shader)>::kBatched) shader.finish(f.target.color);
     f.pixelsWritten += written;
   });
 }

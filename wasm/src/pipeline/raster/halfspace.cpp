@@ -74,7 +74,7 @@ struct Box {
 
 // The pixel loop: every centre of the box, tested against the three edges.
 template <class Int, class S>
-uint64_t fill(const Framebuffer& t, const S& shader, const Edge* e, const Box& box) {
+uint64_t fill(const Framebuffer& t, S& shader, const Edge* e, const Box& box) {
   const Int sx0 = Int(e[0].stepX), sx1 = Int(e[1].stepX), sx2 = Int(e[2].stepX);
   const Int sy0 = Int(e[0].stepY), sy1 = Int(e[1].stepY), sy2 = Int(e[2].stepY);
   const Int bias0 = Int(e[0].bias), bias1 = Int(e[1].bias), bias2 = Int(e[2].bias);

@@ -1,20 +1,48 @@
 // What the shaders share: colour packing, loading a triangle's vertex attributes,
 // and perspective-correct interpolation of them.
 #pragma once
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
+#include "core/simd.h"
 #include "pipeline/frame.h"
 
 namespace easel {
 namespace raster {
 
 // Float colour to RGBA8 (R in the low byte, alpha 255): round(c * 255), clamped.
-// Written so that a NaN (a normal interpolated to zero length) gives 0, not garbage.
-inline uint32_t to_byte(float c) { return c > 0.0f ? (c < 1.0f ? uint32_t(c * 255.0f + 0.5f) : 255u) : 0u; }
+// Written so that a NaN (a normal interpolated to zero length) gives 0, not garbage,
+// and with selects, not branches: a channel's side of 0 and 1 changes from pixel to
+// pixel, and a branch on it is mispredicted as often as not.
+inline uint32_t to_byte(float c) {
+  const float clamped = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+  return uint32_t(int32_t(clamped * 255.0f + 0.5f));  // the signed conversion is the cheaper
+}
 inline uint32_t pack_rgb(glm::vec3 c) {
   return 0xff000000u | to_byte(c.x) | (to_byte(c.y) << 8) | (to_byte(c.z) << 16);
+}
+// to_byte in four lanes: the same float operations, then the same truncation.
+inline i4 to_byte(f4 c) {
+  const f4 clamped = select_lanes(c > 0.0f, select_lanes(c < 1.0f, c, splat<f4>(1.0f)), f4{});
+  return int_lanes(clamped * 255.0f + 0.5f);
+}
+// pack_rgb of one colour, its r g b in lanes 0 to 2: one conversion for the three
+// channels, and the bytes gathered by narrowing (saturation changes none: each is
+// 0 to 255 already).
+inline uint32_t pack_rgb(f4 c) {
+  const i4 b = to_byte(c);
+#ifdef __wasm_simd128__
+  const v128_t halves = wasm_u16x8_narrow_i32x4(v128_t(b), v128_t(b));
+  return 0xff000000u | uint32_t(wasm_i32x4_extract_lane(wasm_u8x16_narrow_i16x8(halves, halves), 0));
+#else
+  return 0xff000000u | uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16;
+#endif
+}
+// pack_rgb of four colours, one a lane.
+inline i4 pack_rgb(const Vec3<f4>& c) {
+  return (i4{} + int32_t(0xff000000u)) | to_byte(c.x) | (to_byte(c.y) << 8) | (to_byte(c.z) << 16);
 }
 
 inline glm::vec3 load3(const float* s, uint32_t i) { return glm::vec3(s[3 * i], s[3 * i + 1], s[3 * i + 2]); }
@@ -72,6 +100,25 @@ struct Corner3 {
   glm::vec3 at(glm::vec3 l) const { return l.x * a[0] + l.y * a[1] + l.z * a[2]; }
 };
 
+// Corner3 with each corner's x y z in lanes 0 to 2 of an f4: the same blend, each
+// component's operations in the same order, three components at once.
+inline f4 xyz_lanes(glm::vec3 v) { return f4{v.x, v.y, v.z, 0.0f}; }
+struct CornerLanes {
+  f4 a[3];
+  void load(const float* s, const uint32_t* v) {
+    for (int i = 0; i < 3; ++i) a[i] = xyz_lanes(load3(s, v[i]));
+  }
+  void fill(glm::vec3 c) { a[0] = a[1] = a[2] = xyz_lanes(c); }
+  f4 at(glm::vec3 l) const { return splat<f4>(l.x) * a[0] + splat<f4>(l.y) * a[1] + splat<f4>(l.z) * a[2]; }
+};
+
+// glm::normalize on lanes 0 to 2: v * (1 / sqrt(dot(v, v))), the dot summed as glm
+// sums it, (x + y) + z.
+inline f4 normalize_xyz(f4 v) {
+  const f4 sq = v * v;
+  return v * splat<f4>(1.0f / std::sqrt((sq[0] + sq[1]) + sq[2]));
+}
+
 struct Corner2 {
   glm::vec2 a[3];
   // Repeat wrapping is periodic, so whole turns of the texture can be taken off
@@ -94,7 +141,8 @@ inline glm::vec3 face_normal(const Frame& f, const uint32_t* v) {
 }
 
 // Vertex normals, or the face normal at all three corners when there are none.
-inline void load_normals(const Frame& f, const uint32_t* v, Corner3& n) {
+template <class Corners>
+void load_normals(const Frame& f, const uint32_t* v, Corners& n) {
   if (f.normal.empty()) n.fill(face_normal(f, v));
   else n.load(f.normal.data(), v);
 }
