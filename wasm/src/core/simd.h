@@ -57,6 +57,10 @@ int32_t int_lanes(T x) {
   return int32_t(x);
 }
 inline i4 int_lanes(f4 x) { return __builtin_convertvector(x, i4); }
+inline f4 float_lanes(i4 x) { return __builtin_convertvector(x, f4); }
+// The low and high halves of four ints in double.
+inline d2 widen_low(i4 x) { return __builtin_convertvector(__builtin_shufflevector(x, x, 0, 1), d2); }
+inline d2 widen_high(i4 x) { return __builtin_convertvector(__builtin_shufflevector(x, x, 2, 3), d2); }
 
 // `mask ? a : b` in each lane, for a mask made by comparisons.
 template <class T>

@@ -13,6 +13,7 @@
 // frame), so there is no virtual call and no switch per pixel.
 #pragma once
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include <glm/glm.hpp>
@@ -29,6 +30,7 @@ namespace raster {
 struct OverdrawCount {
   static constexpr bool kCountOnly = true;
   static constexpr bool kBatched = false;
+  static constexpr bool kFourAtOnce = false;
   explicit OverdrawCount(const Frame&) {}
   void triangle(const uint32_t*, uint32_t) {}
   uint32_t shade(glm::vec3, float) const { return 0; }
@@ -37,6 +39,7 @@ struct OverdrawCount {
 struct ShaderBase {
   static constexpr bool kCountOnly = false;
   static constexpr bool kBatched = false;
+  static constexpr bool kFourAtOnce = false;  // has shade4(b): four pixels' colours, a pixel a lane
 };
 
 // What the lighting model needs at one fragment, in view space, each vector's x y z
@@ -74,9 +77,12 @@ class LitBatch {
 
 // A shader that lights every pixel: Surf gives each fragment's surface, LitBatch
 // lights them four at a time.
+// A Surf with kFourAtOnce also gives the surfaces of four pixels at once, a pixel a
+// lane; the fragments waiting are lit first, so that writes keep their order.
 template <class Surf>
 struct LitPerPixel : ShaderBase {
   static constexpr bool kBatched = true;
+  static constexpr bool kFourAtOnce = Surf::kFourAtOnce;
   const Frame& f;
   Surf surface;
   LitBatch batch;
@@ -86,15 +92,22 @@ struct LitPerPixel : ShaderBase {
     if (batch.add(p, surface.at(b))) batch.light(color, f.material, f.lights);
   }
   void finish(uint32_t* color) { batch.light(color, f.material, f.lights); }
+  i4 shade4(const Vec3<f4>& b) const {
+    Vec3<f4> point, normal, albedo;
+    surface.at(b, point, normal, albedo);
+    return pack_rgb(phong<f4>(point, normal, albedo, f.material, f.lights));
+  }
 };
 
 // Flat: one lit colour per triangle, from the view stage.
 struct FlatShader : ShaderBase {
   const float* face;
   uint32_t c = 0;
+  static constexpr bool kFourAtOnce = true;
   explicit FlatShader(const Frame& f) : face(f.faceColor.data()) {}
   void triangle(const uint32_t*, uint32_t id) { c = pack_rgb(load3(face, id)); }
   uint32_t shade(glm::vec3, float) const { return c; }
+  i4 shade4(const Vec3<f4>&) const { return i4{} + int32_t(c); }
 };
 
 // Gouraud: the view stage lit each vertex; blend the three colours.
@@ -108,7 +121,9 @@ struct GouraudShader : ShaderBase {
     if (f.color.empty()) color.fill(glm::vec3(1.0f));
     else color.load(f.color.data(), v);
   }
+  static constexpr bool kFourAtOnce = true;
   uint32_t shade(glm::vec3 b, float) const { return pack_rgb(color.at(persp.weights(b))); }
+  i4 shade4(const Vec3<f4>& b) const { return pack_rgb(color.at(persp.weights(b))); }
 };
 
 // Phong: light every pixel with the interpolated, renormalised normal. Albedo is
@@ -128,6 +143,15 @@ struct PhongSurface {
   Surface at(glm::vec3 b) const {
     glm::vec3 l = persp.weights(b);
     return {pos.at(l), normalize_xyz(nrm.at(l)), albedo.at(l)};
+  }
+  // at() for four pixels, a pixel a lane.
+  static constexpr bool kFourAtOnce = true;
+  void at(const Vec3<f4>& b, Vec3<f4>& point, Vec3<f4>& normal, Vec3<f4>& color) const {
+    const Vec3<f4> l = persp.weights(b);
+    point = pos.at(l);
+    const Vec3<f4> n = nrm.at(l);
+    normal = n * (splat<f4>(1.0f) / sqrt_lanes(dot(n, n)));  // normalize_xyz's operations
+    color = albedo.at(l);
   }
 };
 using PhongShader = LitPerPixel<PhongSurface>;
@@ -164,6 +188,7 @@ constexpr float kBumpScale = 2.0f;
 // cross(n, t) or its opposite: a uv layout can be mirrored (v down the image, or
 // a texture flipped onto the mesh), so each triangle works out which way +v runs.
 struct BumpSurface {
+  static constexpr bool kFourAtOnce = false;
   const Frame& f;
   Perspective persp;
   Corner3 pos, nrm, tan;
@@ -262,6 +287,28 @@ inline bool write_fragment(const Framebuffer& t, S& s, int p, float z, glm::vec3
     else t.color[p] = s.shade(b, z);
     return true;
   }
+}
+
+// The fragments of pixels p .. p + 3 where mask holds, their depth test passed and
+// written (fill4 in halfspace.cpp): coloured four at a time when the shader can, else
+// one at a time, left to right. Returns how many were written.
+template <class S>
+inline int write_fragments(const Framebuffer& t, S& s, int p, i4 mask, const Vec3<f4>& b, f4 z) {
+  if constexpr (S::kFourAtOnce) {
+    if constexpr (S::kBatched) s.finish(t.color);
+    i4 held;
+    std::memcpy(&held, t.color + p, sizeof held);
+    const i4 kept = select_lanes(mask, s.shade4(b), held);
+    std::memcpy(t.color + p, &kept, sizeof kept);
+  } else {
+    for (int k = 0; k < 4; ++k) {
+      if (!mask[k]) continue;
+      const glm::vec3 bk(b.x[k], b.y[k], b.z[k]);
+      if constexpr (S::kBatched) s.add(t.color, p + k, bk);
+      else t.color[p + k] = s.shade(bk, z[k]);
+    }
+  }
+  return -(mask[0] + mask[1] + mask[2] + mask[3]);
 }
 
 // Picks the shader for this frame and calls fn(shader) once; fn runs the whole

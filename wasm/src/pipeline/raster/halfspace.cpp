@@ -9,6 +9,7 @@
 // along it goes to exactly one of them.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #include "pipeline/raster/fragment.h"
 #include "pipeline/raster/raster.h"
@@ -19,6 +20,7 @@ namespace {
 
 using raster::PlaneDepth;
 using raster::write_fragment;
+using raster::write_fragments;
 
 // The edge function of the directed edge a -> b at point p (all in subpixels):
 //   E(p) = (b - a) x (p - a) = (bx - ax)(py - ay) - (by - ay)(px - ax).
@@ -103,6 +105,71 @@ uint64_t fill(const Framebuffer& t, S& shader, const Edge* e, const Box& box) {
   return written;
 }
 
+// The pixel loop four centres at a time, for triangles whose edge functions fit in
+// int32: coverage, depth and, for a shader with shade4, colour, each lane doing the
+// operations fill does for its pixel, so every pixel gets the bits fill gives it.
+// Four centres are tested while all four lie in the box; the last few of a row, one
+// at a time. A lane that passes the depth test is written in order, left to right,
+// so batched shaders see fragments in fill's order.
+// Out of line and with its own copies of the target and the box: inlined, it slowed
+// fill for the small triangles, and the copies are locals that no store to the
+// picture can alias, so they stay in registers.
+template <class S>
+__attribute__((noinline)) uint64_t fill4(const Framebuffer& target, S& shader, const Edge* e, const Box& shared) {
+  const Framebuffer t = target;
+  const Box box = shared;
+  const i4 sx[3] = {i4{} + int32_t(e[0].stepX), i4{} + int32_t(e[1].stepX), i4{} + int32_t(e[2].stepX)};
+  const i4 bias[3] = {i4{} + int32_t(e[0].bias), i4{} + int32_t(e[1].bias), i4{} + int32_t(e[2].bias)};
+  const i4 lane = {0, 1, 2, 3};
+  const f4 invArea = splat<f4>(box.invArea);
+  uint64_t written = 0;
+  int32_t r[3] = {int32_t(e[0].w), int32_t(e[1].w), int32_t(e[2].w)};
+  for (int y = box.minY; y <= box.maxY; ++y) {
+    const int row = y * t.width;
+    i4 w[3] = {r[0] + lane * sx[0], r[1] + lane * sx[1], r[2] + lane * sx[2]};
+    bool inside = false;
+    int x = box.minX;
+    for (; x + 3 <= box.maxX; x += 4) {
+      i4 covered = (w[0] | w[1] | w[2]) >= 0;
+      if (any_lane(covered)) {
+        inside = true;
+        const i4 e1 = w[1] - bias[1], e2 = w[2] - bias[2];
+        const f4 z = box.depth.at4(e1, e2);
+        const int p = row + x;
+        if (t.depth) {
+          f4 held;
+          std::memcpy(&held, t.depth + p, sizeof held);
+          covered &= z < held;
+          const f4 kept = select_lanes(covered, z, held);
+          std::memcpy(t.depth + p, &kept, sizeof kept);
+        }
+        const Vec3<f4> b = {float_lanes(w[0] - bias[0]) * invArea, float_lanes(e1) * invArea,
+                            float_lanes(e2) * invArea};
+        written += write_fragments(t, shader, p, covered, b, z);
+      } else if (inside) {
+        break;  // convex: the row's span has ended
+      }
+      for (int i = 0; i < 3; ++i) w[i] += sx[i] * 4;
+    }
+    if (x + 3 > box.maxX) {  // the row's last centres, one at a time
+      int32_t w0 = w[0][0], w1 = w[1][0], w2 = w[2][0];
+      const int32_t b0 = e[0].bias, b1 = e[1].bias, b2 = e[2].bias;
+      for (; x <= box.maxX; ++x, w0 += sx[0][0], w1 += sx[1][0], w2 += sx[2][0]) {
+        if ((w0 | w1 | w2) >= 0) {
+          inside = true;
+          const int32_t e1 = w1 - b1, e2 = w2 - b2;
+          glm::vec3 b = glm::vec3(float(w0 - b0), float(e1), float(e2)) * box.invArea;
+          written += write_fragment(t, shader, row + x, box.depth.at(double(e1), double(e2)), b);
+        } else if (inside) {
+          break;
+        }
+      }
+    }
+    for (int i = 0; i < 3; ++i) r[i] += int32_t(e[i].stepY);
+  }
+  return written;
+}
+
 template <class S>
 uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id) {
   const Framebuffer& t = f.target;
@@ -150,7 +217,12 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
   // |E| < 2^29.1, with room to spare below 2^31.
   const int32_t spanX = std::max({X[0], X[1], X[2]}) - std::min({X[0], X[1], X[2]});
   const int32_t spanY = std::max({Y[0], Y[1], Y[2]}) - std::min({Y[0], Y[1], Y[2]});
-  if (spanX < (1 << 14) && spanY < (1 << 14)) return fill<int32_t>(t, shader, e, box);
+  if (spanX < (1 << 14) && spanY < (1 << 14)) {
+    // Four at a time pays once a row holds two steps of four; below that, one at a time.
+    if constexpr (!S::kCountOnly)
+      if (box.maxX - box.minX >= 7) return fill4(t, shader, e, box);
+    return fill<int32_t>(t, shader, e, box);
+  }
   return fill<int64_t>(t, shader, e, box);
 }
 

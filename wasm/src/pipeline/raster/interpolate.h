@@ -61,6 +61,11 @@ struct Perspective {
     glm::vec3 q = b * invW;
     return q * (1.0f / (q.x + q.y + q.z));
   }
+  // weights() for four pixels, one a lane.
+  Vec3<f4> weights(const Vec3<f4>& b) const {
+    const Vec3<f4> q = {b.x * invW.x, b.y * invW.y, b.z * invW.z};
+    return q * (splat<f4>(1.0f) / (q.x + q.y + q.z));
+  }
 };
 
 // Window depth across a triangle, affine in screen space:
@@ -90,6 +95,11 @@ struct PlaneDepth {
   T z0, d1, d2;
   PlaneDepth(glm::vec3 z, T area) : z0(z.x), d1((T(z.y) - z0) / area), d2((T(z.z) - z0) / area) {}
   float at(T b1, T b2) const { return float(z0 + (b1 * d1 + b2 * d2)); }
+  // at() for four pixels, from their exact E1 and E2, two lanes at a time in double.
+  f4 at4(i4 b1, i4 b2) const {
+    const easel::d2 z = easel::d2{} + z0, s1 = easel::d2{} + d1, s2 = easel::d2{} + d2;
+    return narrow(z + (widen_low(b1) * s1 + widen_low(b2) * s2), z + (widen_high(b1) * s1 + widen_high(b2) * s2));
+  }
 };
 
 // Three vertices of one attribute, and the attribute at weights l.
@@ -110,6 +120,11 @@ struct CornerLanes {
   }
   void fill(glm::vec3 c) { a[0] = a[1] = a[2] = xyz_lanes(c); }
   f4 at(glm::vec3 l) const { return splat<f4>(l.x) * a[0] + splat<f4>(l.y) * a[1] + splat<f4>(l.z) * a[2]; }
+  // The attribute at four pixels' weights, a pixel a lane: component c of each.
+  Vec3<f4> at(const Vec3<f4>& l) const {
+    const auto component = [&](int c) { return l.x * a[0][c] + l.y * a[1][c] + l.z * a[2][c]; };
+    return {component(0), component(1), component(2)};
+  }
 };
 
 // glm::normalize on lanes 0 to 2: v * (1 / sqrt(dot(v, v))), the dot summed as glm
