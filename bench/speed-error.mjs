@@ -1,13 +1,14 @@
 #!/usr/bin/env node
 // Speed against error: drives the built page in headless Chromium through
 // window.easel and measures every renderer (each raster variant of the pipeline,
-// the browser's Canvas 2D and WebGL2) on the paper's models: frame rate, error
+// the browser's Canvas 2D and WebGL2, and WebGL2 as an application uses it,
+// outside the pipeline) on the paper's models: frame rate, error
 // against the exact reference and against WebGL2, memory, cost against work, and
 // the hard cases (bench/hard-cases.mjs).
 //
 //   npm run bench                       the full set (about eight minutes here)
 //   npm run bench -- --quick            a reduced set in under two minutes, for CI
-//   npm run bench -- --models teapot,spot --renderers easel:halfspace,webgl2
+//   npm run bench -- --models teapot,spot --renderers easel:halfspace,webgl2,webgl2-app
 //   npm run bench -- --plan tiny        two rows, in seconds: checks the benchmark itself
 //   npm run bench -- --save             the repository's results: into bench/results/
 //   npm run bench -- --out <dir>        results there instead
@@ -115,9 +116,10 @@ async function main() {
     async (page, environment, reopen) => {
       const offered = await page.evaluate(() => ({
         variants: window.easel.variants('raster'),
+        outside: Object.keys(window.easelBaselines ?? {}),
         models: window.easel.models(),
       }));
-      const renderers = rendererNames(offered.variants);
+      const renderers = rendererNames(offered.variants, offered.outside);
       if (!renderers.includes('webgl2'))
         console.warn('bench: this build has no webgl2 renderer: no baseline, no figures against WebGL2');
       const { rows: specs, missing } = planRows(plan, { renderers, models: offered.models });

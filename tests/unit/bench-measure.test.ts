@@ -34,9 +34,33 @@ function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
     async pixels() {
       return { width: 2, height: 2, rgba: pictures[raster] };
     },
+    camera: () => ({ eye: [0, 0.8, 3], target: [0, 0, 0] }),
   };
   (globalThis as any).window = { easel };
   return log;
+}
+
+/** A renderer outside the pipeline, registered as the page registers webgl2-app, logging into `log`. */
+function outsideStandIn(log: string[], rgba: Uint8ClampedArray) {
+  (globalThis as any).window.easelBaselines = {
+    'webgl2-app': {
+      async show(scene: { model: string; options: { shading: string }; camera: { eye: number[] } }) {
+        log.push(`show ${scene.model} ${scene.options.shading} from ${scene.camera.eye.join(' ')}`);
+      },
+      async bench(frames: number) {
+        log.push(`app bench ${frames}`);
+        return { medianMs: 2, p95Ms: 3, fps: 500, stages: {}, frames, renderMs: 2 };
+      },
+      async pixels() {
+        return { width: 2, height: 2, rgba };
+      },
+      async error() {
+        log.push('app error');
+        return { coverage: 0.002, maxDiff: 7, meanDiff: 0.2, psnr: 45, depthOrder: -1 };
+      },
+      stats: () => ({ trianglesIn: 2256, trianglesDrawn: 2256, heapBytes: 2 ** 25, streams: [], streamBytes: 0 }),
+    },
+  };
 }
 
 afterEach(() => {
@@ -132,6 +156,36 @@ describe('measureRow', () => {
   });
 });
 
+describe('measureRow, for a renderer outside the pipeline', () => {
+  test('shows the scene in the pipeline and hands it over with the page’s camera, then measures that renderer', async () => {
+    const same = picture(BG, [1, 2, 3], BG, BG);
+    const log = standIn({ webgl2: same });
+    outsideStandIn(log, same);
+    const row = await measureRow(spec({ renderer: 'webgl2-app', versusWebgl2: true }));
+    // The probe's 2 ms a frame: 50 frames fill 100 ms.
+    expect(log).toEqual([
+      'load teapot',
+      'set gouraud halfspace',
+      'show teapot gouraud from 0 0.8 3',
+      'app bench 2',
+      'app bench 50',
+      'app error',
+      'set gouraud webgl2',
+      'set gouraud halfspace',
+    ]);
+    expect(row).toMatchObject({ renderer: 'webgl2-app', triangles: 2256, medianMs: 2, frames: 50, depthOrder: null });
+    expect(row.error).toEqual({ coverage: 0.002, maxDiff: 7, meanDiff: 0.2, psnr: 45 });
+    expect(row.versusWebgl2).toMatchObject({ coverage: 0, psnr: Infinity }); // its picture against WebGL2's
+  });
+
+  test('hands over a teapot of the ladder by its shape and tessellation', async () => {
+    const log = standIn();
+    outsideStandIn(log, picture(BG, BG, BG, BG));
+    await measureRow(spec({ model: 'teapot-12', tessellation: 12, renderer: 'webgl2-app' }));
+    expect(log.slice(0, 3)).toEqual(['load teapot at 12', 'set gouraud halfspace', 'show teapot gouraud from 0 0.8 3']);
+  });
+});
+
 describe('plans', () => {
   const models = ['teapot', 'spot', 'bunny', 'dragon-11k', 'dragon-48k', 'dragon-202k', 'dragon'];
   const renderers = ['easel:halfspace', 'easel:dda', 'canvas2d', 'webgl2'];
@@ -143,6 +197,22 @@ describe('plans', () => {
       'canvas2d',
       'webgl2',
     ]);
+  });
+
+  test('name the renderers outside the pipeline the page offers last, and only those the plan knows', () => {
+    expect(rendererNames(['halfspace', 'webgl2'], ['webgl2-app', 'webgl9'])).toEqual([
+      'easel:halfspace',
+      'webgl2',
+      'webgl2-app',
+    ]);
+  });
+
+  test('measure webgl2-app in Gouraud alone, on every model', () => {
+    const { rows } = planRows(PLANS.full, { renderers: [...renderers, 'webgl2-app'], models });
+    const app = rows.filter((r) => r.renderer === 'webgl2-app');
+    expect(new Set(app.map((r) => r.mode))).toEqual(new Set(['gouraud']));
+    expect(new Set(app.map((r) => r.model))).toEqual(new Set(rows.map((r) => r.model)));
+    expect(rows.filter((r) => r.renderer === 'webgl2').length).toBeGreaterThan(app.length);
   });
 
   test('load each model once, on its first row', () => {

@@ -132,6 +132,29 @@ describe('the report', () => {
     );
   });
 
+  test('says how the two WebGL2 rows differ beside Table 1, and keeps webgl2-app out of the memory', () => {
+    const app = row({
+      model: 'teapot',
+      triangles: 2256,
+      renderer: 'webgl2-app',
+      fps: 300,
+      streams: [],
+      heapBytes: 2 ** 30,
+    });
+    const report = markdownReport({ ...result, rows: [...rows, app] });
+    const paper = section(report, 'Table 1');
+    expect(paper).toContain('`webgl2` is the pipeline’s own triangle list drawn on the GPU');
+    expect(paper).toContain('`webgl2-app` is WebGL2 as an application uses it, where `webgl2` is');
+    expect(paper).toContain('Gouraud only');
+    expect(paper).toContain('| Teapot | 2,256 | 2,256 | 42.7 | 418 | 111 | 300 |');
+    expect(section(report, 'Speed against error')).toContain('### webgl2-app');
+    const memory = section(report, 'Memory per scene');
+    expect(memory).toContain('| teapot | 2,256 | 64 MiB | 64 MiB |');
+    expect(memory).not.toContain('| gouraud |  | webgl2-app');
+    // Without either row, neither is described.
+    expect(md).not.toContain('`webgl2-app` is');
+  });
+
   test('fits cost against work', () => {
     const cost = section(md, 'Cost against work');
     expect(cost).toContain('![Frame time against triangles](time-triangles.svg)');

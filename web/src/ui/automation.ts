@@ -6,7 +6,7 @@ import { SHAPES, STAGES, type MeshInput, type Stats } from '../engine/core';
 import { isShape } from '../engine/models';
 import { studentAutomation, type EaselStudent } from './student-automation';
 import { studentHost } from '../engine/page/student-host';
-import { checkOptions, checkSize, type Options } from '../engine/options';
+import { checkOptions, checkSize, type CameraOptions, type Options } from '../engine/options';
 import {
   PROFILE_ROWS,
   profileOf,
@@ -47,6 +47,9 @@ export interface Easel {
   /** The error of the frame as drawn now against the exact reference; null in wireframe. */
   error(): Promise<ErrorFigures | null>;
   stats(): EaselStats;
+  /** The camera the picture is seen from: as the last load fitted it, set() gave it or a drag left it
+   * (without near and far unless they were given: the core fits them to the scene). */
+  camera(): CameraOptions;
   /** Resolves once a frame showing every change made so far is on the canvas. */
   frame(): Promise<void>;
   /** The code panel, driven without the keyboard (student-automation.ts). */
@@ -181,6 +184,10 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
         renderedFrames: presenter?.renderedFrames ?? 0,
         path: presenter?.path ?? 'transfer',
       };
+    },
+
+    camera() {
+      return need().demo.orbit.camera();
     },
 
     async frame() {

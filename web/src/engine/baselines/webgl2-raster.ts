@@ -17,10 +17,21 @@
 // - no student stage runs in its frames;
 // - the read-back (readPixels) is part of its frame time, as our presentation
 //   copy is part of ours.
+//
+// WebGL2 as an application would use it, on a canvas of its own with nothing read
+// back but a pixel, is the other baseline: webgl2-app.ts.
 import type { EaselCore } from '../core';
 import { StageFrame } from '../worker/stage-frame';
 import type { FrameLook } from '../worker/stage-slots';
-import { ATTRIBUTE, FACE_MODES, MAX_LIGHTS, shaderSources, type Mode } from './webgl2-shaders';
+import {
+  LIGHTING_UNIFORMS,
+  LightingUniforms,
+  flippedProjection,
+  linkProgram,
+  objectTransforms,
+  type Program,
+} from './webgl2-gl';
+import { ATTRIBUTE, FACE_MODES, shaderSources, type Mode } from './webgl2-shaders';
 
 const LINE_COLOR = [0xe8 / 255, 0xe0 / 255, 0xd8 / 255]; // the wireframe's (raster/wire.cpp)
 const UNIFORMS = [
@@ -28,21 +39,12 @@ const UNIFORMS = [
   'uProjection',
   'uNormalMatrix',
   'uOrthographic',
-  'uLightCount',
-  'uLightKind',
-  'uLightVector',
-  'uLightColor',
-  'uMaterial',
+  ...LIGHTING_UNIFORMS,
   'uTexture',
   'uHasTexture',
   'uLineColor',
 ] as const;
-type Uniforms = Record<(typeof UNIFORMS)[number], WebGLUniformLocation | null>;
-
-interface Program {
-  program: WebGLProgram;
-  uniforms: Uniforms;
-}
+type Uniforms = Program<(typeof UNIFORMS)[number]>['uniforms'];
 
 /** The scene as uploaded: one vertex array, and each object's range of list triangles. */
 interface Geometry {
@@ -76,7 +78,7 @@ export class WebGL2Raster {
   private canvas: OffscreenCanvas | null = null;
   private gl: WebGL2RenderingContext | null = null;
   private frame: StageFrame | null = null;
-  private readonly programs = new Map<Mode, Program>();
+  private readonly programs = new Map<Mode, Program<(typeof UNIFORMS)[number]>>();
   private geometry: Geometry | null = null;
   private texture: WebGLTexture | null = null;
   private textureVersion = -1;
@@ -84,14 +86,13 @@ export class WebGL2Raster {
   private counts: Uint8Array | null = null; // the overdraw view's read-back
 
   // Per-frame numbers, in arrays made once (house rule 1).
-  private readonly modelView = new Float32Array(16);
-  private readonly viewWorld = new Float32Array(16);
+  private readonly transforms = {
+    modelView: new Float32Array(16),
+    viewWorld: new Float32Array(16),
+    normalMatrix: new Float32Array(9),
+  };
   private readonly projection = new Float32Array(16);
-  private readonly normalMatrix = new Float32Array(9);
-  private readonly lightKind = new Int32Array(MAX_LIGHTS);
-  private readonly lightVector = new Float32Array(3 * MAX_LIGHTS);
-  private readonly lightColor = new Float32Array(3 * MAX_LIGHTS);
-  private readonly material = new Float32Array(4);
+  private readonly lighting = new LightingUniforms();
 
   /** Draws the current scene into colour buffer `target` on `background` (RGBA8,
    * R in the low byte). Returns the triangles submitted. */
@@ -203,18 +204,10 @@ export class WebGL2Raster {
 
   // ---- Programs and uniforms ----------------------------------------------------
 
-  private program(gl: WebGL2RenderingContext, mode: Mode): Program {
+  private program(gl: WebGL2RenderingContext, mode: Mode): Program<(typeof UNIFORMS)[number]> {
     const known = this.programs.get(mode);
     if (known) return known;
-    const { vertex, fragment } = shaderSources(mode);
-    const program = gl.createProgram()!;
-    gl.attachShader(program, compile(gl, gl.VERTEX_SHADER, vertex, mode));
-    gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, fragment, mode));
-    gl.linkProgram(program);
-    if (!gl.getProgramParameter(program, gl.LINK_STATUS))
-      throw new Error(`webgl2: the ${mode} program does not link: ${gl.getProgramInfoLog(program)}`);
-    const uniforms = Object.fromEntries(UNIFORMS.map((u) => [u, gl.getUniformLocation(program, u)])) as Uniforms;
-    const made = { program, uniforms };
+    const made = linkProgram(gl, shaderSources(mode), UNIFORMS, mode);
     this.programs.set(mode, made);
     return made;
   }
@@ -226,27 +219,10 @@ export class WebGL2Raster {
     mode: Mode,
     hasColors: boolean,
   ): void {
-    // Flip y: GL's row 0 is the bottom, the read-back's row 0 must be our top row.
-    this.projection.set(frame.projMatrix);
-    for (let i = 1; i < 16; i += 4) this.projection[i] = -this.projection[i];
-    gl.uniformMatrix4fv(u.uProjection, false, this.projection);
+    gl.uniformMatrix4fv(u.uProjection, false, flippedProjection(this.projection, frame.projMatrix));
     gl.uniform1i(u.uOrthographic, frame.camera.projection === 'orthographic' ? 1 : 0);
-    const lights = frame.lights;
-    for (let i = 0; i < lights.length && i < MAX_LIGHTS; i++) {
-      this.lightKind[i] = lights[i].kind === 'point' ? 1 : 0;
-      this.lightVector.set(lights[i].vector, 3 * i);
-      this.lightColor.set(lights[i].color, 3 * i);
-    }
-    gl.uniform1i(u.uLightCount, Math.min(lights.length, MAX_LIGHTS));
-    gl.uniform1iv(u.uLightKind, this.lightKind);
-    gl.uniform3fv(u.uLightVector, this.lightVector);
-    gl.uniform3fv(u.uLightColor, this.lightColor);
+    this.lighting.set(gl, u, frame);
     const m = frame.material;
-    this.material[0] = m.ambient;
-    this.material[1] = m.diffuse;
-    this.material[2] = m.specular;
-    this.material[3] = m.shininess;
-    gl.uniform4fv(u.uMaterial, this.material);
     gl.uniform3f(u.uLineColor, LINE_COLOR[0], LINE_COLOR[1], LINE_COLOR[2]);
     // Without model colours every vertex has the material's albedo; textured is lit
     // in white and takes its colour from the texture (view.cpp, light_vertices).
@@ -258,12 +234,9 @@ export class WebGL2Raster {
 
   /** Object i's transforms: view * world * object for points, and its normal matrix. */
   private setObjectUniforms(gl: WebGL2RenderingContext, u: Uniforms, frame: StageFrame, i: number): void {
-    const o = frame.objects[i];
-    multiply4(this.viewWorld, frame.viewMatrix, o.worldMatrix);
-    multiply4(this.modelView, this.viewWorld, o.objectMatrix);
-    normalMatrix(this.normalMatrix, this.viewWorld, o.objectMatrix);
-    gl.uniformMatrix4fv(u.uModelView, false, this.modelView);
-    gl.uniformMatrix3fv(u.uNormalMatrix, false, this.normalMatrix);
+    objectTransforms(frame, i, this.transforms);
+    gl.uniformMatrix4fv(u.uModelView, false, this.transforms.modelView);
+    gl.uniformMatrix3fv(u.uNormalMatrix, false, this.transforms.normalMatrix);
   }
 
   private bindTexture(gl: WebGL2RenderingContext, core: EaselCore, u: Uniforms, mode: Mode): void {
@@ -333,17 +306,6 @@ export class WebGL2Raster {
   }
 }
 
-function compile(gl: WebGL2RenderingContext, kind: number, source: string, mode: Mode): WebGLShader {
-  const shader = gl.createShader(kind)!;
-  gl.shaderSource(shader, source);
-  gl.compileShader(shader);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
-    const which = kind === gl.VERTEX_SHADER ? 'vertex' : 'fragment';
-    throw new Error(`webgl2: the ${mode} ${which} shader does not compile: ${gl.getShaderInfoLog(shader)}`);
-  }
-  return shader;
-}
-
 /**
  * The faces layout: three vertices of its own per list triangle, each carrying the
  * triangle's centroid and its object-space normal (the cross product of its edges,
@@ -394,37 +356,4 @@ function objectTriangles(frame: StageFrame): { firstTriangle: number[]; triangle
     triangleCount.push(t - first);
   }
   return { firstTriangle, triangleCount };
-}
-
-/** out = a * b, 4 x 4, column-major. */
-function multiply4(out: Float32Array, a: Float32Array, b: Float32Array): void {
-  for (let c = 0; c < 4; c++)
-    for (let r = 0; r < 4; r++)
-      out[4 * c + r] = a[r] * b[4 * c] + a[4 + r] * b[4 * c + 1] + a[8 + r] * b[4 * c + 2] + a[12 + r] * b[4 * c + 3];
-}
-
-/**
- * Normals: the object transform's cofactor matrix with the sign of its determinant
- * (transform.h, normal_matrix: defined even for a scale of 0), then the rotation of
- * view * world, which is rigid and turns normals as it turns points.
- */
-function normalMatrix(out: Float32Array, viewWorld: Float32Array, object: Float32Array): void {
-  const o = object;
-  // Columns of the cofactor matrix: cross(m1, m2), cross(m2, m0), cross(m0, m1).
-  const c00 = o[5] * o[10] - o[6] * o[9],
-    c01 = o[6] * o[8] - o[4] * o[10],
-    c02 = o[4] * o[9] - o[5] * o[8];
-  const c10 = o[9] * o[2] - o[10] * o[1],
-    c11 = o[10] * o[0] - o[8] * o[2],
-    c12 = o[8] * o[1] - o[9] * o[0];
-  const c20 = o[1] * o[6] - o[2] * o[5],
-    c21 = o[2] * o[4] - o[0] * o[6],
-    c22 = o[0] * o[5] - o[1] * o[4];
-  const sign = o[0] * c00 + o[1] * c01 + o[2] * c02 < 0 ? -1 : 1; // det = m0 . cross(m1, m2)
-  const v = viewWorld;
-  for (let r = 0; r < 3; r++) {
-    out[r] = sign * (v[r] * c00 + v[4 + r] * c01 + v[8 + r] * c02);
-    out[3 + r] = sign * (v[r] * c10 + v[4 + r] * c11 + v[8 + r] * c12);
-    out[6 + r] = sign * (v[r] * c20 + v[4 + r] * c21 + v[8 + r] * c22);
-  }
 }

@@ -13,6 +13,10 @@
 //   DEPTH, NORMALS  the debug views of the same names
 //   OVERDRAW   one count per fragment (added up by blending, with no depth test)
 // Everything is lit in view space: the eye at the origin looking down -z.
+//
+// The application-style baseline (webgl2-app.ts) has a program of its own,
+// appShaderSources(): Gouraud alone, with the same lighting model and nothing else
+// in its vertices or fragments.
 
 export const MODES = [
   'FLAT',
@@ -169,8 +173,44 @@ void main() {
 }
 `;
 
+const HEAD = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
+
 /** The vertex and fragment sources for one mode. */
 export function shaderSources(mode: Mode): { vertex: string; fragment: string } {
-  const head = `#version 300 es\nprecision highp float;\nprecision highp int;\n#define ${mode}\n`;
+  const head = `${HEAD}#define ${mode}\n`;
   return { vertex: head + LIGHTING + VERTEX, fragment: head + LIGHTING + FRAGMENT };
+}
+
+// Gouraud as an application writes it: the vertex lit in view space with the
+// pipeline's Phong model, one colour interpolated across the triangle.
+const APP_VERTEX = `
+layout(location = 0) in vec3 aPosition;
+layout(location = 2) in vec3 aNormal;
+layout(location = 3) in vec3 aAlbedo;
+
+uniform mat4 uModelView;    // view * world * object
+uniform mat4 uProjection;   // flipped in y: row 0 of the read-back is the top
+uniform mat3 uNormalMatrix; // the rotation of view * world, times the object's signed cofactor
+
+out vec3 vColor;
+
+void main() {
+  vec4 p = uModelView * vec4(aPosition, 1);
+  gl_Position = uProjection * p;
+  vColor = phong(p.xyz, directionOr(uNormalMatrix * aNormal, vec3(0)), aAlbedo);
+}
+`;
+
+const APP_FRAGMENT = `
+in vec3 vColor;
+out vec4 fragColor;
+
+void main() {
+  fragColor = vec4(vColor, 1);
+}
+`;
+
+/** The application-style baseline's program (webgl2-app.ts): Gouraud only. */
+export function appShaderSources(): { vertex: string; fragment: string } {
+  return { vertex: HEAD + LIGHTING + APP_VERTEX, fragment: HEAD + APP_FRAGMENT };
 }

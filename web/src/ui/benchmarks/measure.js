@@ -4,7 +4,8 @@
 //
 // Self-contained on purpose: Node hands it to the page as source
 // (page.evaluate(measureRow, spec)) and the Benchmarks view calls it directly, so it
-// uses nothing but window.easel and what it defines inside itself.
+// uses nothing but window.easel, the renderers outside the pipeline the page
+// registers (window.easelBaselines), and what it defines inside itself.
 // @ts-check
 
 /**
@@ -25,7 +26,7 @@
  * @property {number} [tessellation] The teapot at this tessellation, made by the module and loaded as a mesh.
  * @property {boolean} load Load the model first (the first row of each model).
  * @property {string} mode
- * @property {string} renderer `easel:<variant>`, `canvas2d` or `webgl2`.
+ * @property {string} renderer `easel:<variant>`, `canvas2d`, `webgl2`, or one outside the pipeline (`webgl2-app`).
  * @property {number} width
  * @property {number} height
  * @property {number[]} background
@@ -35,6 +36,18 @@
  * @property {number} probeFrames
  * @property {boolean} error Measure against the exact reference (never in wireframe, which has none).
  * @property {boolean} versusWebgl2
+ */
+
+/**
+ * A renderer outside the pipeline (app-baseline.ts): it draws the scene the
+ * pipeline shows, from its own copy, on its own canvas, and answers bench(),
+ * pixels(), error() and stats() as window.easel does for the pipeline.
+ * @typedef {object} OutsideRenderer
+ * @property {(scene: { model: string, tessellation?: number, options: import('../../engine/options.js').Options, camera: import('../../engine/options.js').CameraOptions }) => Promise<void>} show
+ * @property {(frames: number) => Promise<{ medianMs: number, p95Ms: number, fps: number, stages: Record<string, number>, frames: number, renderMs: number }>} bench
+ * @property {() => Promise<{ width: number, height: number, rgba: Uint8ClampedArray }>} pixels
+ * @property {() => Promise<{ coverage: number, maxDiff: number, meanDiff: number, psnr: number, depthOrder: number } | null>} error
+ * @property {() => { trianglesIn: number, trianglesDrawn: number, heapBytes: number, streams: string[], streamBytes: number }} stats
  */
 
 /**
@@ -104,7 +117,10 @@ export async function measureRow(spec) {
     };
   }
 
-  const raster = spec.renderer.replace(/^easel:/, '');
+  // A renderer outside the pipeline draws from its own copy of the scene, while the
+  // pipeline shows the same scene with its exact raster.
+  const outside = window.easelBaselines?.[spec.renderer] ?? null;
+  const raster = outside ? 'halfspace' : spec.renderer.replace(/^easel:/, '');
   /** @type {import('../../engine/options.js').Options} */
   const options = {
     width: spec.width,
@@ -117,10 +133,11 @@ export async function measureRow(spec) {
     debug: 'none',
     background: spec.background,
   };
+  const renderer = outside ?? easel;
 
   // The WebGL2 picture of the same frame, compared with this renderer's.
   async function versusWebgl2() {
-    const mine = await easel.pixels();
+    const mine = await renderer.pixels();
     easel.set({ ...options, raster: 'webgl2' });
     const theirs = await easel.pixels();
     easel.set(options);
@@ -134,15 +151,19 @@ export async function measureRow(spec) {
   }
   easel.set(options);
   await easel.frame();
+  if (outside) {
+    const model = spec.tessellation ? 'teapot' : spec.model;
+    await outside.show({ model, tessellation: spec.tessellation, options, camera: easel.camera() });
+  }
   // A short run first, to pick a frame count that fills the time budget.
-  const probe = await easel.bench(spec.probeFrames);
+  const probe = await renderer.bench(spec.probeFrames);
   const frames = Math.round(
     Math.min(spec.maxFrames, Math.max(spec.minFrames, spec.budgetMs / Math.max(probe.medianMs, 0.01))),
   );
-  const timing = await easel.bench(frames);
-  const stats = easel.stats();
-  const measured = spec.error && spec.mode !== 'wireframe' ? await easel.error() : null;
-  const versus = spec.versusWebgl2 && raster !== 'webgl2' ? await versusWebgl2() : null;
+  const timing = await renderer.bench(frames);
+  const stats = renderer.stats();
+  const measured = spec.error && spec.mode !== 'wireframe' ? await renderer.error() : null;
+  const versus = spec.versusWebgl2 && spec.renderer !== 'webgl2' ? await versusWebgl2() : null;
   return {
     model: spec.model,
     triangles: stats.trianglesIn,

@@ -75,18 +75,36 @@ export const PLANS = {
 };
 
 /**
+ * The renderers outside the pipeline (the page registers them as
+ * window.easelBaselines: see app-baseline.ts), and the modes each draws.
+ * `webgl2-app` is WebGL2 as an application uses it: Gouraud only.
+ * @type {Record<string, string[]>}
+ */
+export const OUTSIDE_RENDERERS = { 'webgl2-app': ['gouraud'] };
+
+/**
  * Renderer names for the raster variants: `easel:<variant>` for the pipeline's
- * own, then the browser's Canvas 2D and WebGL2 under their names.
+ * own, then the browser's Canvas 2D and WebGL2 under their names, then the
+ * renderers outside the pipeline that the page offers.
  * @param {string[]} variants
+ * @param {string[]} [outside] The names window.easelBaselines holds.
  * @returns {string[]}
  */
-export function rendererNames(variants) {
+export function rendererNames(variants, outside = []) {
   const browser = ['canvas2d', 'webgl2'];
   return [
     ...variants.filter((v) => !browser.includes(v)).map((v) => `easel:${v}`),
     ...browser.filter((v) => variants.includes(v)),
+    ...outside.filter((r) => r in OUTSIDE_RENDERERS),
   ];
 }
+
+/**
+ * Whether a renderer draws a mode: every pipeline renderer draws every mode.
+ * @param {string} renderer
+ * @param {string} mode
+ */
+const draws = (renderer, mode) => OUTSIDE_RENDERERS[renderer]?.includes(mode) ?? true;
 
 /**
  * The renderers of these rows, in the order they first appear.
@@ -117,7 +135,7 @@ export function planRows(plan, available) {
       continue;
     }
     for (const mode of modes) {
-      for (const renderer of renderers) {
+      for (const renderer of renderers.filter((r) => draws(r, mode))) {
         rows.push({
           model,
           ...(tessellation ? { tessellation } : {}),

@@ -19,8 +19,14 @@ export const SPEED_ERROR_MODE = 'gouraud';
 const ERROR_FLOOR = 1e-6;
 
 /** @type {Partial<Record<string, string>>} */
-const COLORS = { 'easel:halfspace': '#3d8ef0', 'easel:dda': '#12a67f', canvas2d: '#e8833a', webgl2: '#a06fe6' };
-const SPARE_COLORS = ['#d9536f', '#c49a1c', '#6b7a8f', '#3fb7c9'];
+const COLORS = {
+  'easel:halfspace': '#3d8ef0',
+  'easel:dda': '#12a67f',
+  canvas2d: '#e8833a',
+  webgl2: '#a06fe6',
+  'webgl2-app': '#d9536f',
+};
+const SPARE_COLORS = ['#c49a1c', '#6b7a8f', '#3fb7c9'];
 const MUTED = '#8a94a2';
 
 /**

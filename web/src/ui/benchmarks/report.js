@@ -4,7 +4,7 @@
 // @ts-check
 import { LADDER_MODE, costFits, ladderOf } from './fit.js';
 import * as f from './format.js';
-import { renderersOf } from './plan.js';
+import { OUTSIDE_RENDERERS, renderersOf } from './plan.js';
 import { SPEED_ERROR_MODE } from './plots.js';
 
 /** @typedef {import('./measure.js').Row} Row */
@@ -55,6 +55,25 @@ export const PAPER_TABLE = [
 const TABLE_MODE = 'gouraud';
 
 const NONE = '—';
+
+/** What sets the two WebGL2 renderers apart, said beside Table 1. */
+const RENDERER_NOTES = {
+  webgl2:
+    '`webgl2` is the pipeline’s own triangle list drawn on the GPU (SwiftShader in headless Chromium) in place of its stages, its whole picture read back into the pipeline’s frame and presented as any variant’s, every frame: the renderer that slots into the pipeline.',
+  'webgl2-app':
+    '`webgl2-app` is WebGL2 as an application uses it, where `webgl2` is the pipeline’s triangles on the GPU: the model in static buffers uploaded once, the transforms and Gouraud lighting in the vertex shader, one `drawElements` per object on a canvas of its own, and each frame closed by a one-pixel `readPixels` rather than the whole picture read back and put on the page; Gouraud only (no rows in the other modes), and no depth order (it cannot say which triangle won a pixel).',
+};
+
+/**
+ * The notes of the renderers in these rows, each on a line of its own after a paragraph's last.
+ * @param {Row[]} rows
+ */
+const rendererNotes = (rows) =>
+  renderersOf(rows)
+    .flatMap((r) =>
+      r in RENDERER_NOTES ? [`\n${RENDERER_NOTES[/** @type {keyof typeof RENDERER_NOTES} */ (r)]}`] : [],
+    )
+    .join('');
 const HALFSPACE = 'easel:halfspace'; // the exact variant: its streams are what the scene needs
 
 /**
@@ -114,7 +133,7 @@ function paperTable(rows) {
   });
   return `## Table 1: the paper's beside ours
 
-Frames per second, and the triangles of each model: the paper's, and those of the model measured here. The paper's: Java on a 2.6 GHz Xeon Mac; ours: ${f.capitalized(TABLE_MODE)} shading with a z-buffer, in this browser (${NONE}: not in this run).
+Frames per second, and the triangles of each model: the paper's, and those of the model measured here. The paper's: Java on a 2.6 GHz Xeon Mac; ours: ${f.capitalized(TABLE_MODE)} shading with a z-buffer, in this browser (${NONE}: not in this run).${rendererNotes(rows)}
 
 ${table(['model', 'triangles (paper)', 'triangles (measured)', 'paper', ...renderers], body)}`;
 }
@@ -224,8 +243,9 @@ ${table(['renderer', ...ladders.flatMap((l) => [`${l}: µs per 1k triangles`, `$
 ${table(['model', 'triangles', ...renderers.map((r) => `${r} ms`)], times)}`;
 }
 
-/** @param {Row[]} rows */
-function memory(rows) {
+/** @param {Row[]} all */
+function memory(all) {
+  const rows = all.filter((r) => !(r.renderer in OUTSIDE_RENDERERS)); // those have a module of their own
   const models = [...new Set(rows.map((r) => r.model))].map((model) => {
     const mine = rows.filter((r) => r.model === model);
     const heaps = mine.map((r) => r.heapBytes);
@@ -258,6 +278,7 @@ function memory(rows) {
   return `## Memory per scene
 
 The module's memory (\`easel.stats().heapBytes\`), which grows and never shrinks: each model is measured in a fresh page, so the first figure is the scene's own (the module starts at 64 MiB), the second what it reached with the exact reference's pictures.
+The renderers outside the pipeline (${Object.keys(OUTSIDE_RENDERERS).join(', ')}) draw from a module of their own and are left out.
 Then the streams the pipeline allocated, which depend on the mode and the renderer, and what they hold for the ${HALFSPACE} rows (\`stats().streamBytes\`: the triangle list, the frame's streams and the framebuffers).
 
 ${table(['model', 'triangles', 'heap, the scene', 'heap, with the reference'], models)}

@@ -4,6 +4,7 @@
 // through window.easel, with the same measurement and plots as the benchmark.
 import './benchmarks.css';
 import { h } from '../dom';
+import { registerBaselines } from './app-baseline';
 import * as f from './format.js';
 import { measureRow, type Row } from './measure.js';
 import { PLANS, planRows, rendererNames } from './plan.js';
@@ -83,6 +84,7 @@ export class BenchmarksView {
   /** `saveScene()` remembers what the page shows, and returns a way back to it. */
   constructor(saveScene: () => () => Promise<void>) {
     this.saveScene = saveScene;
+    registerBaselines();
     const close = h('button', { type: 'button', class: 'close', 'aria-label': 'Close the benchmarks' }, '×');
     close.addEventListener('click', () => this.element.close());
     const tabs = h('div', { class: 'tabs', role: 'tablist' });
@@ -227,7 +229,7 @@ export class BenchmarksView {
 
   private async runLive(): Promise<void> {
     const easel = window.easel;
-    const renderers = rendererNames(easel.variants('raster'));
+    const renderers = rendererNames(easel.variants('raster'), Object.keys(window.easelBaselines ?? {}));
     const { rows: specs, missing } = planRows(PLANS[livePlanName()], { renderers, models: easel.models() });
     const student = easel.student.active();
     const note = student.length ? `your ${student.join(', ')} code is running: these rows measure it` : '';
