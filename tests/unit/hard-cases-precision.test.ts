@@ -102,13 +102,33 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
     expect(won[1]).toBe(won[0]);
   });
 
-  // Finding: with float32 window depth the step at distance 1,000 is ~6 world units,
-  // so the plane drawn first keeps every pixel whichever is nearer.
-  it.fails('two planes 1e-3 apart, the far one drawn first: the pipeline shows the near one (known finding)', () => {
+  /** The far plane drawn first, in depth `mode`: the pixels where the far one shows in front. */
+  function farFirstMistakes(mode: 'standard' | 'reversed'): number {
     planes(false);
-    core.set({ raster: 'halfspace' });
-    core.render();
-    expect(core.error().depthOrder).toBe(0);
+    core.set({ raster: 'halfspace', depth: mode });
+    try {
+      core.render();
+      return core.error().depthOrder;
+    } finally {
+      core.set({ depth: 'standard' });
+    }
+  }
+
+  // Standard float32 window depth steps ~6 world units at distance 1,000, so the plane
+  // drawn first keeps every pixel whichever is nearer. Reversed depth, n f / ((f - n) d)
+  // - n / (f - n), is near 0 there, where floats are dense.
+  it('two planes 1e-3 apart, the far one drawn first: standard depth shows the far one, reversed depth the near one', () => {
+    const reversed = (dist: number) => (near * far) / ((far - near) * dist) - near / (far - near);
+    f32[0] = reversed(d);
+    const at = f32[0];
+    bits[0] += 1;
+    const reversedStep = (f32[0] - at) / ((near * far) / ((far - near) * d * d));
+    console.log(
+      `reversed float32 depth at distance ${d}: z_w = ${reversed(d).toExponential(4)}, one step = ${reversedStep.toExponential(2)} world units (standard: ${(step / slope).toFixed(2)})`,
+    );
+    expect(reversedStep).toBeLessThan(1e-3);
+    expect(farFirstMistakes('standard')).toBeGreaterThan(160 * 120 * 0.4);
+    expect(farFirstMistakes('reversed')).toBe(0);
   });
 });
 

@@ -161,12 +161,13 @@ void set_size(FuzzedDataProvider& in) {
 }
 
 void set_enumeration(FuzzedDataProvider& in) {
-  switch (in.ConsumeIntegralInRange(0, 5)) {
+  switch (in.ConsumeIntegralInRange(0, 6)) {
     case 0: CALL(easel_set_shading(some_choice(in, EASEL_SHADING_COUNT))); break;
     case 1: CALL(easel_set_raster(some_choice(in, EASEL_RASTER_COUNT))); break;
     case 2: CALL(easel_set_debug(some_choice(in, EASEL_DEBUG_COUNT))); break;
     case 3: CALL(easel_set_zbuffer(some_choice(in, 2))); break;
     case 4: CALL(easel_set_cull(some_choice(in, 2))); break;
+    case 5: CALL(easel_set_depth(some_choice(in, EASEL_DEPTH_COUNT))); break;
     default: CALL(easel_set_background(in.ConsumeIntegral<uint32_t>()));
   }
 }

@@ -28,6 +28,7 @@ using namespace easel;
 static_assert(kStageCount == EASEL_STAGE_COUNT && int(Stage::Object) == EASEL_STAGE_OBJECT &&
               int(Stage::World) == EASEL_STAGE_WORLD && int(Stage::View) == EASEL_STAGE_VIEW &&
               int(Stage::Screen) == EASEL_STAGE_SCREEN && int(Stage::Raster) == EASEL_STAGE_RASTER);
+static_assert(int(DepthMode::Standard) == EASEL_DEPTH_STANDARD && int(DepthMode::Reversed) == EASEL_DEPTH_REVERSED);
 static_assert(int(Shading::Wireframe) == EASEL_SHADING_WIREFRAME && int(Shading::Flat) == EASEL_SHADING_FLAT &&
               int(Shading::Gouraud) == EASEL_SHADING_GOURAUD && int(Shading::Phong) == EASEL_SHADING_PHONG &&
               int(Shading::Textured) == EASEL_SHADING_TEXTURED && int(Shading::Bump) == EASEL_SHADING_BUMP &&
@@ -256,6 +257,9 @@ EXPORT int easel_set_shading(int s) {
 EXPORT int easel_set_raster(int r) { return set_enum("set_raster", r, EASEL_RASTER_COUNT, g_pipeline.options.raster); }
 EXPORT int easel_set_debug(int d) { return set_enum("set_debug", d, EASEL_DEBUG_COUNT, g_pipeline.options.debug); }
 EXPORT int easel_set_zbuffer(int on) { return set_enum("set_zbuffer", on, 2, g_pipeline.options.zbuffer); }
+EXPORT int easel_set_depth(int mode) {
+  return set_enum("set_depth", mode, EASEL_DEPTH_COUNT, g_pipeline.options.depth);
+}
 EXPORT int easel_set_cull(int on) { return set_enum("set_cull", on, 2, g_pipeline.options.cull); }
 
 EXPORT int easel_set_background(uint32_t rgba) {

@@ -44,6 +44,8 @@ enum easel_debug {
   EASEL_DEBUG_COUNT
 };
 enum easel_projection { EASEL_PROJECTION_PERSPECTIVE, EASEL_PROJECTION_ORTHOGRAPHIC, EASEL_PROJECTION_COUNT };
+// easel_set_depth: window depth 0 near and 1 far (standard), or 1 near and 0 far.
+enum easel_depth { EASEL_DEPTH_STANDARD, EASEL_DEPTH_REVERSED, EASEL_DEPTH_COUNT };
 enum easel_filter { EASEL_FILTER_NEAREST, EASEL_FILTER_BILINEAR, EASEL_FILTER_COUNT };
 enum easel_wrap { EASEL_WRAP_REPEAT, EASEL_WRAP_CLAMP, EASEL_WRAP_COUNT };
 // easel_set_lights: 7 floats a light, the first its kind.
@@ -105,6 +107,7 @@ int easel_set_shading(int s);
 int easel_set_raster(int r);
 int easel_set_debug(int d);
 int easel_set_zbuffer(int on);
+int easel_set_depth(int mode);
 int easel_set_cull(int on);
 int easel_set_background(uint32_t rgba);
 int easel_set_camera(const float* eye, const float* target, const float* up, float fovY, float orthoHeight, float near,

@@ -136,25 +136,27 @@ const char* kShading[] = {"wireframe", "flat", "gouraud", "phong", "textured", "
 const char* kRaster[] = {"dda", "halfspace"};
 const char* kDebug[] = {"none", "overdraw", "depth", "normals", "triangles"};
 
-// One combination of the per-frame switches, numbered 0..239.
+// One combination of the per-frame switches, numbered 0..359. The z-buffer is off,
+// on in the standard form or on reversed.
 struct Switches {
-  int shading, raster, zbuffer, cull, debug;
+  int shading, raster, zbuffer, depth, cull, debug;
 };
-constexpr int kSwitchCount = 6 * 2 * 2 * 2 * 5;
+constexpr int kSwitchCount = 6 * 2 * 3 * 2 * 5;
 
 Switches switches(int i) {
   Switches s;
   s.shading = i % 6, i /= 6;
   s.raster = i % 2, i /= 2;
-  s.zbuffer = i % 2, i /= 2;
+  s.zbuffer = i % 3 != 0, s.depth = i % 3 == 2 ? EASEL_DEPTH_REVERSED : EASEL_DEPTH_STANDARD, i /= 3;
   s.cull = i % 2, i /= 2;
   s.debug = i;
   return s;
 }
 
 std::string text(const Switches& s) {
-  return std::string(kShading[s.shading]) + " " + kRaster[s.raster] + " z" + (s.zbuffer ? "on" : "off") + " cull" +
-         (s.cull ? "on" : "off") + " debug=" + kDebug[s.debug];
+  const char* z = !s.zbuffer ? "off" : s.depth == EASEL_DEPTH_REVERSED ? "reversed" : "on";
+  return std::string(kShading[s.shading]) + " " + kRaster[s.raster] + " z" + z + " cull" + (s.cull ? "on" : "off") +
+         " debug=" + kDebug[s.debug];
 }
 
 // ---- Cameras ------------------------------------------------------------------
@@ -363,7 +365,7 @@ void draw(const std::string& what) {
 
 bool apply(const Switches& s) {
   return easel_set_shading(s.shading) == 0 && easel_set_raster(s.raster) == 0 && easel_set_zbuffer(s.zbuffer) == 0 &&
-         easel_set_cull(s.cull) == 0 && easel_set_debug(s.debug) == 0;
+         easel_set_depth(s.depth) == 0 && easel_set_cull(s.cull) == 0 && easel_set_debug(s.debug) == 0;
 }
 
 // Draws the current scene with each of `combos` switch settings at this size and camera.
@@ -796,6 +798,7 @@ void bad_input() {
   for (int v : {-1, 2, 7}) REFUSED(easel_set_raster(v));
   for (int v : {-1, 5, 99}) REFUSED(easel_set_debug(v));
   for (int v : {-1, 2, 255}) REFUSED(easel_set_zbuffer(v));
+  for (int v : {-1, int(EASEL_DEPTH_COUNT), 255}) REFUSED(easel_set_depth(v));
   for (int v : {-1, 2, 255}) REFUSED(easel_set_cull(v));
   for (int v : {-1, 2}) REFUSED(easel_set_sampler(v, 0));
   for (int v : {-1, 2}) REFUSED(easel_set_sampler(0, v));

@@ -39,6 +39,13 @@ void set_frame_constants(Frame& f) {
   const Options& o = *f.options;
   f.viewMatrix = view_matrix(o.camera);
   f.projMatrix = projection_matrix(o.camera, float(o.width) / float(o.height));
+  // Reversed perspective depth is 1 - (z/w + 1) / 2 = n f / ((f - n) w) - n / (f - n),
+  // 1 at w = n and 0 at w = f. From projMatrix it would be (1 + P22) / 2 - P32 / (2w),
+  // but 1 + P22 in float keeps only a few bits of n / (f - n) (1e-6 with near 0.01
+  // and far 10^4), so the constants are worked out from near and far in double.
+  const double n = o.camera.near, far = o.camera.far;
+  f.reversedScale = float(n * far / (far - n));
+  f.reversedOffset = float(n / (far - n));
   for (int i = 0; i < f.lights.count; ++i) {
     Light& l = f.lights.light[i];
     l.vector = l.kind == LightKind::Directional ? glm::normalize(glm::mat3(f.viewMatrix) * l.vector)

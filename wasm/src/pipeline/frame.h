@@ -75,6 +75,9 @@ struct Frame {
   // Per-frame constants, set before the first stage (pipeline/camera.h).
   glm::mat4 viewMatrix{1.0f};
   glm::mat4 projMatrix{1.0f};
+  // Reversed depth under perspective, scale / w - offset (camera.cpp: why not from
+  // projMatrix).
+  float reversedScale = 0, reversedOffset = 0;
   Lights lights;  // in view space
   Material material;
   const Texture* texture = nullptr;  // null when the scene has none

@@ -15,6 +15,10 @@ enum class Shading : int { Wireframe = 0, Flat = 1, Gouraud = 2, Phong = 3, Text
 enum class RasterVariant : int { DDA = 0, HalfSpace = 1 };
 enum class Debug : int { None = 0, Overdraw = 1, Depth = 2, Normals = 3, Triangles = 4 };
 enum class Projection : int { Perspective = 0, Orthographic = 1 };
+// Window depth: standard, 0 at the near plane and 1 at the far one, nearer is less;
+// or reversed, 1 at the near plane and 0 at the far one, nearer is greater, which
+// puts a float's dense range near 0 where perspective crowds the far depths.
+enum class DepthMode : int { Standard = 0, Reversed = 1 };
 
 struct Camera {
   float eye[3] = {0, 0, 3};
@@ -31,6 +35,7 @@ struct Options {
   Shading shading = Shading::Gouraud;
   RasterVariant raster = RasterVariant::HalfSpace;
   bool zbuffer = true;
+  DepthMode depth = DepthMode::Standard;
   bool cull = true;
   Debug debug = Debug::None;
   Camera camera;

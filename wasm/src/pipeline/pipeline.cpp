@@ -91,13 +91,15 @@ void Pipeline::beginFrame(int target) {
   const size_t pixels = size_t(t.width) * t.height;
   const double start = now_ms();
   std::fill(t.color, t.color + pixels, options.background);
-  if (t.depth) std::fill(t.depth, t.depth + pixels, 1.0f);
+  t.reversed = fitted_.depth == DepthMode::Reversed;
+  if (t.depth) std::fill(t.depth, t.depth + pixels, t.reversed ? 0.0f : 1.0f);  // the far plane
   if (t.overdraw) std::fill(t.overdraw, t.overdraw + pixels, uint16_t(0));
   clearMs_ = now_ms() - start;
 }
 
 void Pipeline::beginOutsideFrame(int target) {
   prepare(neededStreams());
+  fitted_.depth = DepthMode::Standard;  // the page's renderer tests depth its own way
   outside_ = true;
   for (Stream<uint32_t>& c : color_) c.resize(size_t(options.width) * options.height);
   Framebuffer& t = frame_.target;

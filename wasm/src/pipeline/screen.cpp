@@ -89,13 +89,31 @@ struct ScreenStreams {
   int32_t* xy;
   float *z, *invW;
   float width, height;
+  DepthMode depth;
+  bool perspective;
+  float reversedScale, reversedOffset;
 
   explicit ScreenStreams(Frame& f)
       : xy(f.screenXY.data()),
         z(f.screenZ.data()),
         invW(f.screenInvW.data()),
         width(float(f.target.width)),
-        height(float(f.target.height)) {}
+        height(float(f.target.height)),
+        depth(f.options->depth),
+        perspective(f.options->camera.projection == easel::Projection::Perspective),
+        reversedScale(f.reversedScale),
+        reversedOffset(f.reversedOffset) {}
+
+  // Window depth, from z/w mapped to [0, 1]; reversed under perspective from 1/w alone
+  // (camera.cpp), which keeps the far depths' precision that z/w near 1 has lost.
+  // Orthographic depth is linear in distance, with nothing crowding: reversed is 1 - it.
+  template <class C, class T>
+  T window_depth(const C& c, T iw) const {
+    const T half = splat<T>(0.5);
+    if (depth == DepthMode::Standard) return c.z * iw * half + half;
+    if (perspective) return splat<T>(reversedScale) * iw - splat<T>(reversedOffset);
+    return half - c.z * iw * half;
+  }
 
   template <class C>
   void set(uint32_t v, const C& c) const {
@@ -105,7 +123,7 @@ struct ScreenStreams {
     const T iw = splat<T>(1) / c.w;
     const T x = (c.x * iw * half + half) * splat<T>(width);
     const T y = (half - c.y * iw * half) * splat<T>(height);  // row 0 at the top
-    const T depth = min_lanes(max_lanes(c.z * iw * half + half, zero), splat<T>(1));
+    const T depth = min_lanes(max_lanes(window_depth(c, iw), zero), splat<T>(1));
     // Held inside the int32 range before the conversion, which is undefined past it
     // in C++ (WebAssembly saturates). Only vertices in front and inside the guard
     // band (2^22 in 1/256 pixel) are drawn as they are; the rest, NaN at w = 0

@@ -11,6 +11,7 @@ import {
   DEBUG_VIEWS,
   LIGHT_KINDS,
   PROJECTIONS,
+  DEPTH_MODES,
   RASTERS,
   SHADINGS,
   TEXTURE_FILTERS,
@@ -237,6 +238,7 @@ export class EaselCore {
       this.rasterName = o.raster;
     }
     if (o.zbuffer !== undefined) this.check(m._easel_set_zbuffer(o.zbuffer ? 1 : 0));
+    if (o.depth !== undefined) this.check(m._easel_set_depth(DEPTH_MODES.indexOf(o.depth)));
     if (o.cull !== undefined) this.check(m._easel_set_cull(o.cull ? 1 : 0));
     if (o.debug !== undefined) {
       this.check(m._easel_set_debug(DEBUG_VIEWS.indexOf(o.debug)));

@@ -51,6 +51,7 @@ export interface EaselModule {
   _easel_set_raster(r: number): number;
   _easel_set_debug(d: number): number;
   _easel_set_zbuffer(on: number): number;
+  _easel_set_depth(mode: number): number;
   _easel_set_cull(on: number): number;
   _easel_set_background(rgba: number): number;
   _easel_set_camera(

@@ -27,6 +27,11 @@ export const DEBUG_VIEWS = ['none', 'overdraw', 'depth', 'normals', 'triangles']
 export type DebugView = (typeof DEBUG_VIEWS)[number];
 
 export const PROJECTIONS = ['perspective', 'orthographic'] as const;
+/** Window depth: standard is 0 at the near plane and 1 at the far one (nearer is
+ * less); reversed is 1 near and 0 far (nearer is greater), which keeps a float's
+ * precision where perspective crowds the far depths. */
+export const DEPTH_MODES = ['standard', 'reversed'] as const;
+export type DepthMode = (typeof DEPTH_MODES)[number];
 export const TEXTURE_FILTERS = ['nearest', 'bilinear'] as const;
 export const TEXTURE_WRAPS = ['repeat', 'clamp'] as const;
 export const LIGHT_KINDS = ['directional', 'point'] as const;
@@ -37,6 +42,7 @@ export const OPTION_KEYS = [
   'shading',
   'raster',
   'zbuffer',
+  'depth',
   'cull',
   'camera',
   'debug',
@@ -84,6 +90,9 @@ export interface Options {
   shading?: Shading;
   raster?: string;
   zbuffer?: boolean;
+  /** The z-buffer's form for frames whose screen and raster stages are the
+   * reference's; a student's screen or raster stage always gets the standard one. */
+  depth?: DepthMode;
   cull?: boolean;
   camera?: CameraOptions;
   debug?: DebugView;
@@ -125,6 +134,7 @@ export function checkOptions(o: Options): void {
   if (o.shading !== undefined) oneOf('shading', o.shading, SHADINGS);
   if (o.raster !== undefined) oneOf('raster', o.raster, RASTERS);
   if (o.debug !== undefined) oneOf('debug', o.debug, DEBUG_VIEWS);
+  if (o.depth !== undefined) oneOf('depth', o.depth, DEPTH_MODES);
   for (const key of ['zbuffer', 'cull'] as const) {
     if (o[key] !== undefined && typeof o[key] !== 'boolean') fail(key, o[key], 'true or false');
   }

@@ -230,13 +230,15 @@ struct BumpSurface {
 };
 using BumpShader = LitPerPixel<BumpSurface>;
 
-// Debug view: the z-buffer's value as a grey level, near bright (z = 0 white).
-// Window depth is what the z-buffer compares; under perspective it is 1/w-like,
-// so it crowds towards 1 (dark) unless near and far hug the scene.
+// Debug view: the z-buffer's value as a grey level, near bright (white at the near
+// plane). Window depth is what the z-buffer compares; under perspective it is
+// 1/w-like, so it crowds towards the far plane's end (dark) unless near and far hug
+// the scene.
 struct DepthView : ShaderBase {
-  explicit DepthView(const Frame&) {}
+  bool reversed;
+  explicit DepthView(const Frame& f) : reversed(f.target.reversed) {}
   void triangle(const uint32_t*, uint32_t) {}
-  uint32_t shade(glm::vec3, float z) const { return pack_rgb(glm::vec3(1.0f - z)); }
+  uint32_t shade(glm::vec3, float z) const { return pack_rgb(glm::vec3(reversed ? z : 1.0f - z)); }
 };
 
 // Debug view: the view-space unit normal as a colour, n * 0.5 + 0.5.
@@ -269,10 +271,14 @@ struct TrianglesView : ShaderBase {
   uint32_t shade(glm::vec3, float) const { return c; }
 };
 
+// The depth test, strict: on equal depth the first triangle drawn keeps the pixel,
+// in every run. NaN passes neither way.
+inline bool nearer(const Framebuffer& t, float z, float held) { return t.reversed ? z > held : z < held; }
+inline i4 nearer(const Framebuffer& t, f4 z, f4 held) { return t.reversed ? z > held : z < held; }
+
 // One fragment at pixel p. Overdraw view: count it, no depth test (saturating, so
-// a pathological pile-up cannot wrap to 0). Otherwise the depth test, strictly
-// less: on equal depth the first triangle drawn keeps the pixel, in every run.
-// Returns whether the fragment was written.
+// a pathological pile-up cannot wrap to 0). Otherwise the depth test. Returns
+// whether the fragment was written.
 template <class S>
 inline bool write_fragment(const Framebuffer& t, S& s, int p, float z, glm::vec3 b) {
   if constexpr (S::kCountOnly) {
@@ -280,7 +286,7 @@ inline bool write_fragment(const Framebuffer& t, S& s, int p, float z, glm::vec3
     return true;
   } else {
     if (t.depth) {
-      if (!(z < t.depth[p])) return false;
+      if (!nearer(t, z, t.depth[p])) return false;
       t.depth[p] = z;
     }
     if constexpr (S::kBatched) s.add(t.color, p, b);

@@ -19,6 +19,7 @@ namespace easel {
 namespace {
 
 using raster::PlaneDepth;
+using raster::nearer;
 using raster::write_fragment;
 using raster::write_fragments;
 
@@ -139,7 +140,7 @@ __attribute__((noinline)) uint64_t fill4(const Framebuffer& target, S& shader, c
         if (t.depth) {
           f4 held;
           std::memcpy(&held, t.depth + p, sizeof held);
-          covered &= z < held;
+          covered &= nearer(t, z, held);
           const f4 kept = select_lanes(covered, z, held);
           std::memcpy(t.depth + p, &kept, sizeof kept);
         }

@@ -18,18 +18,14 @@ namespace {
 
 constexpr uint32_t kLineColor = 0xffd8e0e8;  // a light warm grey, RGBA8 (R low)
 
-// One line fragment: counted (overdraw view), depth-tested (when there is a
-// z-buffer; in wireframe there is none by design) and written.
-inline bool plot(const Framebuffer& t, int x, int y, float z) {
+// One line fragment: counted (overdraw view) or written. Wireframe has no z-buffer
+// by design (Pipeline::neededStreams): every line shows.
+inline bool plot(const Framebuffer& t, int x, int y) {
   if (unsigned(x) >= unsigned(t.width) || unsigned(y) >= unsigned(t.height)) return false;
   const int p = y * t.width + x;
   if (t.overdraw) {
     t.overdraw[p] += t.overdraw[p] != 0xffff;
     return true;
-  }
-  if (t.depth) {
-    if (!(z < t.depth[p])) return false;
-    t.depth[p] = z;
   }
   t.color[p] = kLineColor;
   return true;
@@ -41,23 +37,22 @@ inline bool plot(const Framebuffer& t, int x, int y, float z) {
 // (rounded) and one shorter than half a pixel may cover none. At each centre the
 // minor coordinate is floored to pick the pixel it falls in.
 uint64_t draw_line(const Framebuffer& t, const float* s) {
-  float x0 = s[0], y0 = s[1], z0 = s[2], x1 = s[3], y1 = s[4], z1 = s[5];
+  float x0 = s[0], y0 = s[1], x1 = s[3], y1 = s[4];  // s[2], s[5]: depth, which no test reads
   const bool steep = std::fabs(y1 - y0) > std::fabs(x1 - x0);
   if (steep) std::swap(x0, y0), std::swap(x1, y1);  // now x is the major axis
-  if (x1 < x0) std::swap(x0, x1), std::swap(y0, y1), std::swap(z0, z1);
+  if (x1 < x0) std::swap(x0, x1), std::swap(y0, y1);
   const float dx = x1 - x0;
   if (dx == 0) return 0;  // a point: no centre is crossed
   const int extent = steep ? t.height : t.width;
   const int i0 = std::max(int(std::ceil(x0 - 0.5f)), 0);
   const int i1 = std::min(int(std::ceil(x1 - 0.5f)), extent);
   if (i0 >= i1) return 0;
-  const float dydx = (y1 - y0) / dx, dzdx = (z1 - z0) / dx;
+  const float dydx = (y1 - y0) / dx;
   float y = y0 + (float(i0) + 0.5f - x0) * dydx;  // the minor axis at the first centre
-  float z = z0 + (float(i0) + 0.5f - x0) * dzdx;
   uint64_t written = 0;
-  for (int i = i0; i < i1; ++i, y += dydx, z += dzdx) {
+  for (int i = i0; i < i1; ++i, y += dydx) {
     const int j = int(std::floor(y));
-    written += steep ? plot(t, j, i, z) : plot(t, i, j, z);
+    written += steep ? plot(t, j, i) : plot(t, i, j);
   }
   return written;
 }

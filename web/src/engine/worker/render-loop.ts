@@ -25,11 +25,12 @@ import { STAGES, type EaselCore } from '../core';
 import { Canvas2DRaster } from '../baselines/canvas2d-raster';
 import type { SceneClock } from '../lab-scene';
 import type { CompareReply, ErrorFigures, FrameMessage, FramePath, StageErrorMessage } from '../protocol';
-import type { Options } from '../options';
+import type { DepthMode, Options } from '../options';
 import { WebGL2Raster } from '../baselines/webgl2-raster';
 import type { FrameLook, StageFailure, StageSlots } from './stage-slots';
 
 const RASTER = STAGES.indexOf('raster');
+const SCREEN = STAGES.indexOf('screen');
 const VIEW = STAGES.indexOf('view');
 
 export interface WorkerScope {
@@ -43,10 +44,11 @@ export function messageOf(error: unknown): string {
 export class RenderLoop {
   /** What the raster slot must know when it runs the Canvas 2D variant; kept by
    * the requests (requests.ts) as options change. Background: RGBA8 as stored. */
-  readonly look = { raster: 'halfspace', shading: 'gouraud', background: 0xff2a2420 };
+  readonly look = { raster: 'halfspace', shading: 'gouraud', background: 0xff2a2420, depth: 'reversed' as DepthMode };
   /** What a student stage's frame says of the options: the values the core uses. */
   readonly frameLook: FrameLook = { shading: 'gouraud', zbuffer: true, cull: true };
   readonly slots: StageSlots;
+  private depthSet: DepthMode = 'standard'; // the core's own default
 
   private core: EaselCore | null = null;
   private path: FramePath = 'transfer';
@@ -140,6 +142,7 @@ export class RenderLoop {
   /** Starts rendering with the pipeline, once it is loaded. */
   start(core: EaselCore, path: FramePath): void {
     this.core = core;
+    this.depthSet = 'standard';
     this.path = path;
     this.schedule();
   }
@@ -271,6 +274,7 @@ export class RenderLoop {
     const c = this.core!;
     const m = this.message;
     const slots = this.slots;
+    this.setDepth();
     c.beginFrame(target);
     m.student = 0;
     let last = -1; // the last stage that ran student code
@@ -331,6 +335,18 @@ export class RenderLoop {
   }
 
   /** Whether object, world or view runs a student's code. */
+  /** The depth asked for (look.depth) while the screen and raster stages are the
+   * reference's; the standard depth while either is a student's, whose code writes
+   * and tests depth the way lab 7 teaches it. The reference frame of a compare draws
+   * with the student frame's form, so that the two pictures differ by the code alone. */
+  private setDepth(): void {
+    const student = this.slots.has(SCREEN) || this.slots.has(RASTER);
+    const depth = student ? 'standard' : this.look.depth;
+    if (depth === this.depthSet) return;
+    this.core!.set({ depth });
+    this.depthSet = depth;
+  }
+
   private studentBeforeScreen(): boolean {
     for (let i = 0; i <= VIEW; i++) if (this.slots.has(i)) return true;
     return false;

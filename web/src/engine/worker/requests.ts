@@ -11,7 +11,7 @@ import { SceneClock, buildScene, poseScene, type LabScene } from '../lab-scene';
 import { StageWatch } from '../stage-watch';
 import { messageOf, type RenderLoop, type WorkerScope } from './render-loop';
 import type { InitInfo, LoadResult, RestoreState, SetCodeReply, StudentCallReply, ToWorker } from '../protocol';
-import type { Options } from '../options';
+import { checkOptions, type Options } from '../options';
 
 // Canvas 2D paints one colour per triangle, so per-pixel modes (Phong, texture,
 // bump) are lit per vertex for it, as Gouraud, and averaged over each triangle.
@@ -362,7 +362,9 @@ export class Requests {
 
   private set(options: Options): void {
     const look = this.loop.look;
-    const next: Options = { ...options };
+    checkOptions(options);
+    const { depth, ...next }: Options = { ...options };
+    if (depth !== undefined) look.depth = depth; // the render loop applies it frame by frame
     const raster = options.raster ?? look.raster;
     const zbuffer = options.zbuffer ?? this.zbuffer;
     const shading = options.shading ?? look.shading;
