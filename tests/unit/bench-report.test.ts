@@ -147,12 +147,18 @@ describe('the report', () => {
     expect(paper).toContain('`webgl2-app` is WebGL2 as an application uses it, where `webgl2` is');
     expect(paper).toContain('Gouraud only');
     expect(paper).toContain('| Teapot | 2,256 | 2,256 | 42.7 | 418 | 111 | 300 |');
+    // Each renderer against it, the ratio to quote; models without an app row are left out.
+    expect(paper).toContain('### Against WebGL2 as an application uses it');
+    expect(paper).toContain('| model | webgl2-app fps | easel:halfspace | webgl2 |');
+    expect(paper).toContain('| Teapot | 300 | 1.39× | 0.37× |');
+    expect(paper).not.toMatch(/\| Spot \| \d/);
     expect(section(report, 'Speed against error')).toContain('### webgl2-app');
     const memory = section(report, 'Memory per scene');
     expect(memory).toContain('| teapot | 2,256 | 64 MiB | 64 MiB |');
     expect(memory).not.toContain('| gouraud |  | webgl2-app');
     // Without either row, neither is described.
     expect(md).not.toContain('`webgl2-app` is');
+    expect(md).not.toContain('Against WebGL2 as an application');
   });
 
   test('fits cost against work', () => {

@@ -135,7 +135,34 @@ function paperTable(rows) {
 
 Frames per second, and the triangles of each model: the paper's, and those of the model measured here. The paper's: Java on a 2.6 GHz Xeon Mac; ours: ${f.capitalized(TABLE_MODE)} shading with a z-buffer, in this browser (${NONE}: not in this run).${rendererNotes(rows)}
 
-${table(['model', 'triangles (paper)', 'triangles (measured)', 'paper', ...renderers], body)}`;
+${table(['model', 'triangles (paper)', 'triangles (measured)', 'paper', ...renderers], body)}${againstApp(rows)}`;
+}
+
+/**
+ * Each renderer's frame rate as a multiple of webgl2-app's, model by model, in Table 1's
+ * mode: the ratio to quote. Empty without webgl2-app rows.
+ * @param {Row[]} rows
+ */
+function againstApp(rows) {
+  const app = 'webgl2-app';
+  const others = renderersOf(rows).filter((r) => r !== app);
+  const body = PAPER_TABLE.flatMap((p) => {
+    const base = find(rows, p.model, TABLE_MODE, app);
+    if (!base) return [];
+    const ratio = (/** @type {string} */ renderer) => {
+      const row = find(rows, p.model, TABLE_MODE, renderer);
+      return row ? `${(row.fps / base.fps).toFixed(2)}×` : NONE;
+    };
+    return [[p.standIn ?? p.name, f.fps(base.fps), ...others.map(ratio)]];
+  });
+  if (body.length === 0) return '';
+  return `
+
+### Against WebGL2 as an application uses it
+
+Each renderer's frames per second as a multiple of \`webgl2-app\`'s (above 1: faster), ${TABLE_MODE}, in this run. Every easel row is drawn on one thread, the render thread.
+
+${table(['model', 'webgl2-app fps', ...others], body)}`;
 }
 
 /** @param {import('./measure.js').PictureError | null} e */
