@@ -178,17 +178,18 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
   const int32_t X[3] = {xy[2 * v[0]], xy[2 * v[1]], xy[2 * v[2]]};
   const int32_t Y[3] = {xy[2 * v[0] + 1], xy[2 * v[1] + 1], xy[2 * v[2] + 1]};
 
-  // Twice the signed area, E of edge 0 -> 1 at vertex 2. Zero: a line or a point,
-  // which covers no pixel centre in any consistent rule; draw nothing.
-  int64_t area = (int64_t(X[1]) - X[0]) * (int64_t(Y[2]) - Y[0]) - (int64_t(Y[1]) - Y[0]) * (int64_t(X[2]) - X[0]);
-  if (area == 0) return 0;
-
   // Bounding box of the pixel centres the triangle can cover, clipped to the target.
+  // Most triangles of a dense mesh span no centre at all: they end here, first.
   int minX = std::max(first_centre(std::min({X[0], X[1], X[2]})), 0);
   int maxX = std::min(last_centre(std::max({X[0], X[1], X[2]})), t.width - 1);
   int minY = std::max(first_centre(std::min({Y[0], Y[1], Y[2]})), 0);
   int maxY = std::min(last_centre(std::max({Y[0], Y[1], Y[2]})), t.height - 1);
   if (minX > maxX || minY > maxY) return 0;
+
+  // Twice the signed area, E of edge 0 -> 1 at vertex 2. Zero: a line or a point,
+  // which covers no pixel centre in any consistent rule; draw nothing.
+  int64_t area = (int64_t(X[1]) - X[0]) * (int64_t(Y[2]) - Y[0]) - (int64_t(Y[1]) - Y[0]) * (int64_t(X[2]) - X[0]);
+  if (area == 0) return 0;
 
   // Orientation. Culling is the view stage's; what reaches us may wind either way
   // (a positive area is clockwise as seen on screen, because y points down).
