@@ -220,8 +220,9 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
   const int32_t spanX = std::max({X[0], X[1], X[2]}) - std::min({X[0], X[1], X[2]});
   const int32_t spanY = std::max({Y[0], Y[1], Y[2]}) - std::min({Y[0], Y[1], Y[2]});
   if (spanX < (1 << 14) && spanY < (1 << 14)) {
-    // Four at a time pays once a row holds two steps of four; below that, one at a time.
-    if constexpr (!S::kCountOnly)
+    // Four at a time pays once a row holds two steps of four, and for a shader that
+    // colours four at once; below that, and for the others, one at a time.
+    if constexpr (S::kFourAtOnce)
       if (box.maxX - box.minX >= 7) return fill4(t, shader, e, box);
     return fill<int32_t>(t, shader, e, box);
   }
