@@ -78,7 +78,7 @@ class LitBatch {
 // A shader that lights every pixel: Surf gives each fragment's surface, LitBatch
 // lights them four at a time.
 // A Surf with kFourAtOnce also gives the surfaces of four pixels at once, a pixel a
-// lane; the fragments waiting are lit first, so that writes keep their order.
+// lane (write_fragments).
 template <class Surf>
 struct LitPerPixel : ShaderBase {
   static constexpr bool kBatched = true;
@@ -295,25 +295,18 @@ inline bool write_fragment(const Framebuffer& t, S& s, int p, float z, glm::vec3
   }
 }
 
-// The fragments of pixels p .. p + 3 where mask holds, their depth test passed and
-// written (fill4 in halfspace.cpp): coloured four at a time when the shader can, else
-// one at a time, left to right. Returns how many were written.
+// The fragments of pixels p .. p + 3 where mask holds, their depth test passed,
+// coloured four at a time and written (fill4 in halfspace.cpp). The fragments a
+// batched shader holds are lit first, so that writes keep their order. Returns how
+// many were written.
 template <class S>
-inline int write_fragments(const Framebuffer& t, S& s, int p, i4 mask, const Vec3<f4>& b, f4 z) {
-  if constexpr (S::kFourAtOnce) {
-    if constexpr (S::kBatched) s.finish(t.color);
-    i4 held;
-    std::memcpy(&held, t.color + p, sizeof held);
-    const i4 kept = select_lanes(mask, s.shade4(b), held);
-    std::memcpy(t.color + p, &kept, sizeof kept);
-  } else {
-    for (int k = 0; k < 4; ++k) {
-      if (!mask[k]) continue;
-      const glm::vec3 bk(b.x[k], b.y[k], b.z[k]);
-      if constexpr (S::kBatched) s.add(t.color, p + k, bk);
-      else t.color[p + k] = s.shade(bk, z[k]);
-    }
-  }
+inline int write_fragments(const Framebuffer& t, S& s, int p, i4 mask, const Vec3<f4>& b) {
+  static_assert(S::kFourAtOnce);
+  if constexpr (S::kBatched) s.finish(t.color);
+  i4 held;
+  std::memcpy(&held, t.color + p, sizeof held);
+  const i4 kept = select_lanes(mask, s.shade4(b), held);
+  std::memcpy(t.color + p, &kept, sizeof kept);
   return -(mask[0] + mask[1] + mask[2] + mask[3]);
 }
 

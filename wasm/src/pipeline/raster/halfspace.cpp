@@ -146,7 +146,7 @@ __attribute__((noinline)) uint64_t fill4(const Framebuffer& target, S& shader, c
         }
         const Vec3<f4> b = {float_lanes(w[0] - bias[0]) * invArea, float_lanes(e1) * invArea,
                             float_lanes(e2) * invArea};
-        written += write_fragments(t, shader, p, covered, b, z);
+        written += write_fragments(t, shader, p, covered, b);
       } else if (inside) {
         break;  // convex: the row's span has ended
       }
