@@ -139,7 +139,7 @@ describe('the contract check after a JavaScript stage', () => {
       f.drawIds[0] = 0;
     };
     expect(() => renderWith('screen', screen, options)).toThrow(
-      /after the screen stage: drawTris\[2\] = 1000000 is past the last vertex \(the frame has \d+ vertexs?\)/,
+      /after the screen stage: drawTris\[2\] = 1000000 is past the last vertex \(the frame has \d+ vertices\)/,
     );
   });
 
@@ -154,7 +154,18 @@ describe('the contract check after a JavaScript stage', () => {
         },
         options,
       ),
-    ).toThrow(/after the view stage: visible\[0\] = 12 is past the last triangle/);
+    ).toThrow('after the view stage: visible[0] = 12 is past the last triangle (the frame has 12 triangles)');
+  });
+
+  it('counts one in the singular', () => {
+    core.loadMesh({ positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]), indices: new Uint32Array([0, 1, 2]) });
+    const view: Stage = (f) => {
+      f.setVisibleCount(1);
+      f.visible[0] = 1;
+    };
+    expect(() => renderWith('view', view, options)).toThrow(
+      'after the view stage: visible[0] = 1 is past the last triangle (the frame has 1 triangle)',
+    );
   });
 
   it('grows the lists a stage asks for, and the frame stays usable', () => {

@@ -66,11 +66,17 @@ bool vertex_streams(Report& r, const Frame& f, uint32_t V, bool colors) {
          finite_stream(r, "normal", f.normal, "xyz") && (!colors || finite_stream(r, "color", f.color, "rgb"));
 }
 
-bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_t limit, const char* what) {
+// "1 vertex", "812 vertices".
+std::string count(uint32_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+bool index_range(Report& r, const char* name, const Stream<uint32_t>& s, uint32_t limit, const char* what,
+                 const char* whats) {
   for (size_t i = 0; i < s.size(); ++i)
     if (s[i] >= limit)
       return r.fail(element(name, i) + " = " + std::to_string(s[i]) + " is past the last " + what + " (the frame has " +
-                    std::to_string(limit) + " " + what + "s)");
+                    count(limit, what, whats) + ")");
   return true;
 }
 
@@ -89,7 +95,7 @@ bool view_output(Report& r, const Frame& f) {
   if (f.visible.size() > T)
     return r.fail("visible has " + std::to_string(f.visible.size()) + " entries, more than the " + std::to_string(T) +
                   " triangles");
-  return index_range(r, "visible", f.visible, T, "triangle") && face_colors(r, f);
+  return index_range(r, "visible", f.visible, T, "triangle", "triangles") && face_colors(r, f);
 }
 
 // Every vertex a drawn triangle uses must be inside the guard band with a usable
@@ -104,8 +110,8 @@ bool screen_output(Report& r, const Frame& f) {
   if (f.drawTris.size() != 3 * f.drawIds.size())
     return r.fail("drawTris has " + std::to_string(f.drawTris.size()) + " entries; expected 3 per drawId (" +
                   std::to_string(3 * f.drawIds.size()) + ")");
-  if (!index_range(r, "drawTris", f.drawTris, uint32_t(f.screenZ.size()), "vertex") ||
-      !index_range(r, "drawIds", f.drawIds, f.list->triangleCount(), "triangle"))
+  if (!index_range(r, "drawTris", f.drawTris, uint32_t(f.screenZ.size()), "vertex", "vertices") ||
+      !index_range(r, "drawIds", f.drawIds, f.list->triangleCount(), "triangle", "triangles"))
     return false;
   const int64_t limit = int64_t(kGuardBandPixels) * kSubpixel;
   for (size_t i = 0; i < f.drawTris.size(); ++i) {
