@@ -41,6 +41,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { flag, option, resultsDir, root, withBenchPage, writeResult } from './page.mjs';
+import { placeSection } from './sections.mjs';
 
 /** @typedef {import('@playwright/test').Page} Page */
 /** @typedef {import('@playwright/test').Browser} Browser */
@@ -837,24 +838,6 @@ function markdown(result) {
     if (notes.length) lines.push('', `${p.path} path:`, '', ...notes.map((n) => `- ${cell(n)}`));
   }
   return `${lines.join('\n')}\n`;
-}
-
-/**
- * Puts `section` in place of the "## Soak" section of `file`, or after all of it.
- * @param {string} file
- * @param {string} section
- */
-function placeSection(file, section) {
-  const text = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : '';
-  let start = text.startsWith('## Soak\n') ? 0 : text.indexOf('\n## Soak\n');
-  if (start < 0) {
-    fs.writeFileSync(file, `${text}${text && !text.endsWith('\n') ? '\n' : ''}${text ? '\n' : ''}${section}`);
-    return;
-  }
-  if (start > 0) start++;
-  const next = text.indexOf('\n## ', start + 1);
-  const after = next < 0 ? '' : text.slice(next + 1);
-  fs.writeFileSync(file, `${text.slice(0, start)}${section}${after ? `\n${after}` : ''}`);
 }
 
 // ---- main ------------------------------------------------------------------------

@@ -27,6 +27,7 @@ import path from 'node:path';
 import { measureHardCases } from './hard-cases.mjs';
 import { flag, option, resultsDir, root, withBenchPage, writeResult } from './page.mjs';
 import { placeResults } from './place-results.mjs';
+import { sectionOf } from './sections.mjs';
 import * as f from '../web/src/ui/benchmarks/format.js';
 import { costFits } from '../web/src/ui/benchmarks/fit.js';
 import { measureRow } from '../web/src/ui/benchmarks/measure.js';
@@ -94,8 +95,10 @@ async function measureRows(reopen, specs) {
 function writeOutputs(result, environment) {
   const results = resultsDir();
   writeResult('latest.json', environment, result, results);
+  // The soak's section of the latest.md there (soak.mjs) stays under the new report.
+  const soak = sectionOf(path.join(results, 'latest.md'), 'Soak');
   const files = {
-    'latest.md': markdownReport(result),
+    'latest.md': soak ? `${markdownReport(result).trimEnd()}\n\n${soak}` : markdownReport(result),
     'speed-error.svg': speedErrorPlot(result.rows),
     'time-triangles.svg': timeTrianglesPlot(result.rows),
   };
