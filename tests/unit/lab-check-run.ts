@@ -1,6 +1,6 @@
 // Runs a lab's checks in Node on the real module, as the lab page's check thread
 // does: the student's source loaded through a data: URL beside the starters'
-// helpers, the model files the checks draw handed over first.
+// helpers and the lab's given modules, the model files the checks draw handed over first.
 import fs from 'node:fs';
 import path from 'node:path';
 import type { EaselCore } from '../../web/src/engine/core';
@@ -26,9 +26,8 @@ export async function checkLab(core: EaselCore, lab: number, source: string, onl
   for (const name of checks.models ?? []) {
     runner.models.set(name, modelBytes(name));
   }
-  for (const stage of checks.stages) {
-    const error = await runner.load(stage, source, HELPERS, dataLoader);
-    if (error) throw new Error(`${stage} did not load: ${error.message} (line ${error.line})`);
-  }
+  const stages = Object.fromEntries(checks.stages.map((stage) => [stage, source]));
+  const failed = await runner.loadLab(checks, { stages, helpers: HELPERS }, undefined, dataLoader);
+  if (failed) throw new Error(`${failed.stage} did not load: ${failed.error.message} (line ${failed.error.line})`);
   return runChecks(checks, runner);
 }

@@ -206,7 +206,7 @@ async function trial(stage: number, look: Look, b: Body, reference: Uint8Clamped
   const source = sourceOf(b);
   const handedIn = source.slice();
   made.length = 0;
-  expect(await thread.slots.load(stage, source, '', loader)).toEqual({ ok: true });
+  expect(await thread.slots.load(stage, source, '', {}, loader)).toEqual({ ok: true });
   const want = await expected(name, look, b, streamsAt(stage, look));
   const bad = await thread.frame();
   thread.slots.clear(stage);
@@ -313,7 +313,7 @@ describe('bodies that broke the page once', () => {
     const reference = await referenceOf('flat');
     const replaces =
       'export default function stage(f) {\n  f.positions = null;\n  f.indices = [];\n  f.color = null;\n}\n';
-    await thread.slots.load(STAGE.world, replaces, '', loader);
+    await thread.slots.load(STAGE.world, replaces, '', {}, loader);
     await thread.frame();
     await trial(STAGE.world, 'flat', nothing, reference);
     await trial(STAGE.raster, 'flat', nothing, reference);
@@ -326,7 +326,7 @@ describe('bodies that broke the page once', () => {
       actions: [{ write: 'faceColors', index: { fixed: 3 * t + 1 }, value: NaN }],
       ending: nothing.ending,
     };
-    await thread.slots.load(STAGE.view, sourceOf(b), '', loader);
+    await thread.slots.load(STAGE.view, sourceOf(b), '', {}, loader);
     const [heard] = await thread.frame();
     expect(heard).toMatchObject({
       type: 'stage-error',

@@ -1,12 +1,14 @@
 // The stage slots on the real module, as the render loop drives them: a student's
 // function in place of a reference stage, the contract check after it, and a stage
-// that fails going back to the reference by itself.
+// that fails going back to the reference by itself; a stage that imports a lab's
+// given module.
 import { beforeAll, describe, expect, it } from 'vitest';
 import fs from 'node:fs';
 import path from 'node:path';
 import { EaselCore, STAGES } from '../../web/src/engine/core';
 import { StageSlots, type FrameLook, type StageFailure } from '../../web/src/engine/worker/stage-slots';
 import type { ModuleLoader } from '../../web/src/engine/student-code';
+import { LAB_CHECKS } from '../../web/src/labs/checks';
 import { loadModule, root } from './module';
 
 const dataLoader: ModuleLoader = {
@@ -67,7 +69,7 @@ describe('a student stage in its slot', () => {
     const reference = core.pixels().rgba;
     const slots = new StageSlots();
     const source = fs.readFileSync(path.join(root, 'tests/stages/raster-halfspace.js'), 'utf8');
-    expect(await slots.load(RASTER, source, '', dataLoader)).toEqual({ ok: true });
+    expect(await slots.load(RASTER, source, '', {}, dataLoader)).toEqual({ ok: true });
     expect(slots.mask).toBe(1 << RASTER);
     for (let n = 0; n < 3; n++) expect(frame(slots)).toBeNull();
     expect(Buffer.compare(Buffer.from(core.pixels().rgba), Buffer.from(reference))).toBe(0);
@@ -84,7 +86,7 @@ describe('a student stage in its slot', () => {
       const pictures: Uint8ClampedArray[] = [];
       for (const file of ['raster-halfspace.js', 'raster-accessors.js']) {
         const slots = new StageSlots();
-        await slots.load(RASTER, fs.readFileSync(path.join(root, 'tests/stages', file), 'utf8'), '', dataLoader);
+        await slots.load(RASTER, fs.readFileSync(path.join(root, 'tests/stages', file), 'utf8'), '', {}, dataLoader);
         expect(frame(slots, { ...look, shading })).toBeNull();
         pictures.push(core.pixels().rgba);
       }
@@ -96,7 +98,7 @@ describe('a student stage in its slot', () => {
     scene();
     const slots = new StageSlots();
     const source = "let n = 0;\nexport default function raster(f) {\n  if (++n === 3) throw new Error('boom');\n}\n";
-    expect(await slots.load(RASTER, source, '', dataLoader)).toEqual({ ok: true });
+    expect(await slots.load(RASTER, source, '', {}, dataLoader)).toEqual({ ok: true });
     expect(frame(slots)).toBeNull();
     expect(frame(slots)).toBeNull();
     expect(frame(slots)).toEqual({ stage: 'raster', kind: 'runtime', error: { message: 'boom', line: 3, column: 24 } });
@@ -111,6 +113,7 @@ describe('a student stage in its slot', () => {
       STAGES.indexOf('world'),
       'export default (f) => { f.positions[3 * 5 + 1] = NaN; };',
       '',
+      {},
       dataLoader,
     );
     expect(frame(slots)).toEqual({
@@ -130,6 +133,7 @@ describe('a student stage in its slot', () => {
       RASTER,
       'export default (f) => { f.setPixel(3, f.height, 0xffffffff); f.setPixel(-1, 0, 0); };',
       '',
+      {},
       dataLoader,
     );
     const failure = frame(slots);
@@ -143,25 +147,25 @@ describe('a student stage in its slot', () => {
     scene();
     const slots = new StageSlots();
     slots.contract = false;
-    await slots.load(RASTER, 'export default (f) => { f.setPixel(-1, 0, 0); };', '', dataLoader);
+    await slots.load(RASTER, 'export default (f) => { f.setPixel(-1, 0, 0); };', '', {}, dataLoader);
     expect(frame(slots)).toBeNull();
     expect(slots.has(RASTER)).toBe(true);
   });
 
   it('keeps only the newest of two loads, and none once back on the reference', async () => {
     const slots = new StageSlots();
-    const first = slots.load(RASTER, 'export default () => 1;', '', dataLoader);
-    const second = slots.load(RASTER, 'export default () => 2;', '', dataLoader);
+    const first = slots.load(RASTER, 'export default () => 1;', '', {}, dataLoader);
+    const second = slots.load(RASTER, 'export default () => 2;', '', {}, dataLoader);
     slots.clear(RASTER);
     expect(await Promise.all([first, second])).toEqual([{ ok: true }, { ok: true }]);
     expect(slots.has(RASTER)).toBe(false);
-    await slots.load(RASTER, 'export default () => 3;', '', dataLoader);
+    await slots.load(RASTER, 'export default () => 3;', '', {}, dataLoader);
     expect(slots.has(RASTER)).toBe(true);
   });
 
   it('reports a failed load and leaves the slot as it was', async () => {
     const slots = new StageSlots();
-    const r = await slots.load(RASTER, 'export default function (f) {\n  let = = 1;\n}', '', dataLoader);
+    const r = await slots.load(RASTER, 'export default function (f) {\n  let = = 1;\n}', '', {}, dataLoader);
     expect(r.ok).toBe(false);
     expect(r.ok === false && r.error.line).toBe(2);
     expect(slots.has(RASTER)).toBe(false);
@@ -182,13 +186,13 @@ describe("a function the student's stage module exports", () => {
 
   it('is called with the arguments and answers its result', async () => {
     const slots = new StageSlots();
-    expect(await slots.load(SCREEN, source, '', dataLoader)).toEqual({ ok: true });
+    expect(await slots.load(SCREEN, source, '', {}, dataLoader)).toEqual({ ok: true });
     expect(slots.call(SCREEN, 'orbit', [camera, 2, 0])).toEqual({ ok: true, value: { ...camera, eye: [2, 2, 7] } });
   });
 
   it('answers where it threw, and the stage stays in its slot', async () => {
     const slots = new StageSlots();
-    await slots.load(SCREEN, source, '', dataLoader);
+    await slots.load(SCREEN, source, '', {}, dataLoader);
     expect(slots.call(SCREEN, 'orbit', [camera, -1, 0])).toMatchObject({
       ok: false,
       error: { message: 'no turning left', line: 3 },
@@ -199,10 +203,60 @@ describe("a function the student's stage module exports", () => {
   it('is null for a name that is no function, a stage on the reference, or one put back on it', async () => {
     const slots = new StageSlots();
     expect(slots.call(SCREEN, 'orbit', [camera, 1, 0])).toBeNull();
-    await slots.load(SCREEN, source, '', dataLoader);
+    await slots.load(SCREEN, source, '', {}, dataLoader);
     expect(slots.call(SCREEN, 'notAFunction', [])).toBeNull();
     expect(slots.call(SCREEN, 'missing', [])).toBeNull();
     slots.clear(SCREEN);
     expect(slots.call(SCREEN, 'orbit', [camera, 1, 0])).toBeNull();
+  });
+});
+
+describe("a stage that imports a lab's given coverage.js", () => {
+  const COVERAGE = LAB_CHECKS.get(10)!.given!;
+  const grey = [
+    "import { drawTriangles } from './coverage.js';",
+    'export default function raster(frame) {',
+    '  drawTriangles(frame, () => {}, (frame, l0, l1, l2, out) => out.fill(0.5));',
+    '}',
+  ].join('\n');
+
+  it("loads and draws, covering exactly the reference's pixels", async () => {
+    scene();
+    core.set({ background: [255, 0, 255] });
+    core.render(0);
+    const covered = (rgba: Uint8ClampedArray) =>
+      Array.from({ length: rgba.length / 4 }, (_, p) => rgba[4 * p + 1] !== 0);
+    const reference = covered(core.pixels().rgba);
+    const slots = new StageSlots();
+    expect(await slots.load(RASTER, grey, '', COVERAGE, dataLoader)).toEqual({ ok: true });
+    expect(frame(slots)).toBeNull();
+    const mine = covered(core.colorView(0));
+    expect(mine.filter(Boolean).length).toBeGreaterThan(1000);
+    expect(mine).toEqual(reference);
+  });
+
+  it('is refused in a page that gives none, saying what a stage may import', async () => {
+    expect(await new StageSlots().load(RASTER, grey, '', {}, dataLoader)).toMatchObject({
+      ok: false,
+      error: {
+        message: expect.stringContaining("a stage may import only from './helpers.js' (the helpers tab),"),
+        line: 1,
+      },
+    });
+  });
+
+  it("locates an error in it at the student's call, naming the given module's line", async () => {
+    scene();
+    const slots = new StageSlots();
+    const wrong = grey.replace('(frame, l0, l1, l2, out) => out.fill(0.5)', '5');
+    await slots.load(RASTER, wrong, '', COVERAGE, dataLoader);
+    const failure = frame(slots);
+    expect(failure?.error).toEqual({
+      message: expect.stringMatching(
+        /^TypeError: .* is not a function \(in the given coverage\.js, line \d+, called from here\)$/,
+      ),
+      line: 3,
+      column: 3,
+    });
   });
 });

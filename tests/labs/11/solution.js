@@ -1,6 +1,7 @@
 // Lab 11: Texture mapping, solved as a student would: the raster stage
 // with perspective-correct texture coordinates, nearest and bilinear
-// sampling, repeat and clamp.
+// sampling, repeat and clamp. Coverage and the depth test are given
+// (./coverage.js).
 //
 // frame.texture is { texels, width, height, filter, wrap }: texels
 // is one Uint32 per texel, RGBA8 with R in the low byte, row by row
@@ -8,73 +9,44 @@
 // 'clamp'. frame.uvs holds u v per vertex; frame.colors the light
 // the view stage worked out at each vertex, which the texel is
 // multiplied by.
+import { drawTriangles } from './coverage.js';
 
 export default function raster(frame) {
-  for (let i = 0; i < frame.drawCount; i++) drawTriangle(frame, i);
+  drawTriangles(frame, setUp, shadePixel);
 }
 
-// The edge function of a -> b at p: twice the signed area of (a, b, p).
-function edge(ax, ay, bx, by, px, py) {
-  return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
-}
-
-// A centre exactly on an edge belongs to the triangle only when the
-// edge is a top edge or a left edge.
-function bias(ax, ay, bx, by) {
-  return (ay === by && bx > ax) || by < ay ? 0 : -1;
-}
-
-const f32 = Math.fround;
+// The triangle's corners: their numbers, their 1/w and their texture
+// coordinates; the sampler its texture's filter asks for.
+let a = 0, b = 0, c = 0;
+let wa = 0, wb = 0, wc = 0;
+let ua = 0, ub = 0, uc = 0, va = 0, vb = 0, vc = 0;
+let sample = nearest;
 const texel = [0, 0, 0];
 
-function drawTriangle(frame, i) {
-  const { screenXY: xy, drawTris, width, height, color, depth, uvs, colors: light, texture } = frame;
-  let a = drawTris[3 * i], b = drawTris[3 * i + 1], c = drawTris[3 * i + 2];
-  let ax = xy[2 * a], ay = xy[2 * a + 1], bx = xy[2 * b], by = xy[2 * b + 1], cx = xy[2 * c], cy = xy[2 * c + 1];
-  let area = edge(ax, ay, bx, by, cx, cy);
-  if (area === 0) return;
-  if (area < 0) {
-    // Wind it the other way round (swap b and c): inside is E > 0.
-    [b, c, bx, cx, by, cy] = [c, b, cx, bx, cy, by];
-    area = -area;
-  }
-  // The centres in the triangle's box (screenXY is in 1/256 pixel).
-  const minX = Math.max(0, (Math.min(ax, bx, cx) + 127) >> 8), maxX = Math.min(width - 1, (Math.max(ax, bx, cx) - 128) >> 8);
-  const minY = Math.max(0, (Math.min(ay, by, cy) + 127) >> 8), maxY = Math.min(height - 1, (Math.max(ay, by, cy) - 128) >> 8);
-  const bias0 = bias(bx, by, cx, cy), bias1 = bias(cx, cy, ax, ay), bias2 = bias(ax, ay, bx, by);
-  const za = frame.screenZ[a], dzb = (frame.screenZ[b] - za) / area, dzc = (frame.screenZ[c] - za) / area;
-  const wa = frame.screenInvW[a], wb = frame.screenInvW[b], wc = frame.screenInvW[c];
-
+function setUp(frame, ia, ib, ic) {
+  const { uvs, texture, screenInvW } = frame;
+  a = ia, b = ib, c = ic;
+  wa = screenInvW[a], wb = screenInvW[b], wc = screenInvW[c];
   // The corners' texture coordinates, less the whole turns of corner a
   // when the texture repeats: the same picture, with small numbers.
   const repeat = texture.wrap === 'repeat';
   const su = repeat ? Math.floor(uvs[2 * a]) : 0, sv = repeat ? Math.floor(uvs[2 * a + 1]) : 0;
-  const ua = uvs[2 * a] - su, ub = uvs[2 * b] - su, uc = uvs[2 * c] - su;
-  const va = uvs[2 * a + 1] - sv, vb = uvs[2 * b + 1] - sv, vc = uvs[2 * c + 1] - sv;
-  const sample = texture.filter === 'nearest' ? nearest : bilinear;
+  ua = uvs[2 * a] - su, ub = uvs[2 * b] - su, uc = uvs[2 * c] - su;
+  va = uvs[2 * a + 1] - sv, vb = uvs[2 * b + 1] - sv, vc = uvs[2 * c + 1] - sv;
+  sample = texture.filter === 'nearest' ? nearest : bilinear;
+}
 
-  for (let y = minY; y <= maxY; y++) {
-    for (let x = minX; x <= maxX; x++) {
-      const px = 256 * x + 128, py = 256 * y + 128;
-      // e0 weighs corner a, e1 corner b, e2 corner c.
-      const e0 = edge(bx, by, cx, cy, px, py), e1 = edge(cx, cy, ax, ay, px, py), e2 = edge(ax, ay, bx, by, px, py);
-      if (e0 + bias0 < 0 || e1 + bias1 < 0 || e2 + bias2 < 0) continue;
-      const p = y * width + x;
-      const z = f32(za + (e1 * dzb + e2 * dzc));
-      if (depth && !(z < depth[p])) continue;
-      if (depth) depth[p] = z;
-      // Perspective-correct: weigh each corner by its 1/w, then rescale.
-      const q0 = (e0 / area) * wa, q1 = (e1 / area) * wb, q2 = (e2 / area) * wc;
-      const s = q0 + q1 + q2;
-      const k0 = q0 / s, k1 = q1 / s, k2 = q2 / s;
-      sample(texture, k0 * ua + k1 * ub + k2 * uc, k0 * va + k1 * vb + k2 * vc, texel);
-      color[p] = frame.rgba(
-        texel[0] * (k0 * light[3 * a] + k1 * light[3 * b] + k2 * light[3 * c]),
-        texel[1] * (k0 * light[3 * a + 1] + k1 * light[3 * b + 1] + k2 * light[3 * c + 1]),
-        texel[2] * (k0 * light[3 * a + 2] + k1 * light[3 * b + 2] + k2 * light[3 * c + 2]),
-      );
-    }
-  }
+/** The texel at the pixel whose screen barycentrics are l0, l1, l2, lit, into out. */
+function shadePixel(frame, l0, l1, l2, out) {
+  const light = frame.colors;
+  // Perspective-correct: weigh each corner by its 1/w, then rescale.
+  const q0 = l0 * wa, q1 = l1 * wb, q2 = l2 * wc;
+  const s = q0 + q1 + q2;
+  const k0 = q0 / s, k1 = q1 / s, k2 = q2 / s;
+  sample(frame.texture, k0 * ua + k1 * ub + k2 * uc, k0 * va + k1 * vb + k2 * vc, texel);
+  out[0] = texel[0] * (k0 * light[3 * a] + k1 * light[3 * b] + k2 * light[3 * c]);
+  out[1] = texel[1] * (k0 * light[3 * a + 1] + k1 * light[3 * b + 1] + k2 * light[3 * c + 1]);
+  out[2] = texel[2] * (k0 * light[3 * a + 2] + k1 * light[3 * b + 2] + k2 * light[3 * c + 2]);
 }
 
 // A coordinate into [0, 1]: its fraction (floor, so -0.25 gives 0.75),

@@ -6,7 +6,8 @@ export const changes = [
     `  const su = 0, sv = 0;`,
   ],
   [
-    `      sample(texture, k0 * ua + k1 * ub + k2 * uc, k0 * va + k1 * vb + k2 * vc, texel);`,
-    `      sample(texture, f32(f32(f32(k0 * ua) + f32(k1 * ub)) + f32(k2 * uc)), f32(f32(f32(k0 * va) + f32(k1 * vb)) + f32(k2 * vc)), texel);`,
+    `  sample(frame.texture, k0 * ua + k1 * ub + k2 * uc, k0 * va + k1 * vb + k2 * vc, texel);`,
+    `  const f32 = Math.fround;
+  sample(frame.texture, f32(f32(f32(k0 * ua) + f32(k1 * ub)) + f32(k2 * uc)), f32(f32(f32(k0 * va) + f32(k1 * vb)) + f32(k2 * vc)), texel);`,
   ],
 ];

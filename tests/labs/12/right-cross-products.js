@@ -8,17 +8,17 @@ export const changes = [
   [`  for (let k = 0; k < 3; k++) dPdv[k] = (e2[k] * du1 - e1[k] * du2) * det;
   blend(N, nrm, a, b, c, 1, 0, 0);
   blend(T, tan, a, b, c, 1, 0, 0);
-  const handedness = dot(cross(B, N, T), dPdv) < 0 ? -1 : 1;`, `  for (let k = 0; k < 3; k++) dPdv[k] = e2[k] * du1 - e1[k] * du2;
+  handedness = dot(cross(B, N, T), dPdv) < 0 ? -1 : 1;`, `  for (let k = 0; k < 3; k++) dPdv[k] = e2[k] * du1 - e1[k] * du2;
   blend(N, nrm, a, b, c, 1, 0, 0);
   blend(T, tan, a, b, c, 1, 0, 0);
   const side = dot(cross(B, N, T), dPdv);
-  const handedness = det !== 0 && side !== 0 && (det < 0) !== (side < 0) ? -1 : 1;`],
-  [`      const nt = dot(N, T);
-      for (let k = 0; k < 3; k++) T[k] -= nt * N[k];
-      if (dot(T, T) > 0) {
-        normalize(T);`, `      cross(T, cross(B, N, T), N);
-      if (dot(T, T) > 0) {
-        normalize(T);`],
+  handedness = det !== 0 && side !== 0 && (det < 0) !== (side < 0) ? -1 : 1;`],
+  [`  const nt = dot(N, T);
+  for (let k = 0; k < 3; k++) T[k] -= nt * N[k];
+  if (dot(T, T) > 0) {
+    normalize(T);`, `  cross(T, cross(B, N, T), N);
+  if (dot(T, T) > 0) {
+    normalize(T);`],
   [`  out[0] = (h10 - h00) * (1 - f.fy) + (h11 - h01) * f.fy;
   out[1] = (h01 - h00) * (1 - f.fx) + (h11 - h10) * f.fx;`, `  const twist = h11 - h01 - h10 + h00;
   out[0] = h10 - h00 + f.fy * twist;

@@ -7,7 +7,7 @@ import { STAGES, type MeshInput, type StageName, type Stats } from './core';
 import type { Options } from './options';
 import type { ModelEntry } from './models';
 import type { LabScene } from './lab-scene';
-import type { LocatedError } from './student-code';
+import type { GivenModules, LocatedError } from './student-code';
 
 export interface Bounds {
   min: number[];
@@ -92,7 +92,7 @@ export type WorkerCall =
   | { method: 'overdraw'; args: [] }
   // Student stages (stage-slots.ts): compile and use, back to the reference, the
   // contract check on or off, and one frame each way for the compare view.
-  | { method: 'setCode'; args: [stage: StageName, source: string, helpers: string] }
+  | { method: 'setCode'; args: [stage: StageName, source: string, helpers: string, given: GivenModules] }
   | { method: 'useReference'; args: [stage: StageName] }
   | { method: 'setContract'; args: [on: boolean] }
   | { method: 'compare'; args: [] }

@@ -4,7 +4,7 @@
 // interface is the whole of what passes between them. Every stage can be replaced
 // (core.ts, STAGES); a problem in the student's code is a LocatedError.
 import type { StageName } from './core';
-import type { LocatedError } from './student-code';
+import type { GivenModules, LocatedError } from './student-code';
 
 export type StageResult = { ok: true } | { ok: false; error: LocatedError };
 
@@ -32,8 +32,10 @@ export interface ComparePictures {
 }
 
 export interface StageHost {
-  /** Compiles `source` (an ES module whose default export is the stage) and runs it from the next frame on. */
-  setCode(stage: StageName, source: string, helpers: string): Promise<StageResult>;
+  /** Compiles `source` (an ES module whose default export is the stage) and runs it
+   * from the next frame on. It may import `helpers` as './helpers.js' and each of
+   * `given`, the page's read-only modules, by its file name (none on the demo). */
+  setCode(stage: StageName, source: string, helpers: string, given?: GivenModules): Promise<StageResult>;
   /** Puts a stage back on the reference. */
   useReference(stage: StageName): void;
   /** Which stages run student code now. */

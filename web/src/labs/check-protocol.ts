@@ -5,7 +5,8 @@
 import type { CheckResult } from './lab-check';
 import type { LocatedError } from '../engine/student-code';
 
-/** The student's code for a lab: the text of each stage it checks, and helpers.js. */
+/** The student's code for a lab: the text of each stage it checks, and helpers.js.
+ * The lab's given modules are not part of it: the check thread has them (LabChecks.given). */
 export interface LabCode {
   stages: Record<string, string>;
   helpers: string;

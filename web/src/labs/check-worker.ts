@@ -5,7 +5,7 @@
 // check that runs away is the page's to stop (checker.ts): it ends this thread.
 // Like the render thread, it is confined to the site first (confine.ts).
 import { confineToSite } from '../engine/worker/confine';
-import { EaselCore, type StageName } from '../engine/core';
+import { EaselCore } from '../engine/core';
 import { runChecks, type CheckResult } from './lab-check';
 import { LabRunner } from './lab-runner';
 import { fetchBytes, fetchModelIndex } from '../engine/models';
@@ -45,13 +45,11 @@ async function check(m: Extract<ToCheckThread, { type: 'check' }>): Promise<void
   }
   runner.forget();
   await fetchModels(runner, lab.models ?? []);
-  for (const stage of lab.stages) {
-    scope.postMessage({ type: 'loading', stage });
-    const error = await runner.load(stage as StageName, m.code.stages[stage] ?? '', m.code.helpers);
-    if (error) {
-      scope.postMessage({ type: 'load-error', stage, error });
-      return;
-    }
+  // The given modules are the registry's (lab.given): the page sends only the student's text.
+  const failed = await runner.loadLab(lab, m.code, (stage) => scope.postMessage({ type: 'loading', stage }));
+  if (failed) {
+    scope.postMessage({ type: 'load-error', ...failed });
+    return;
   }
   const results = runChecks({ ...lab, checks: lab.checks.slice(m.from) }, runner, (id) =>
     scope.postMessage({ type: 'started', check: lab.checks.findIndex((c) => c.id === id) }),

@@ -9,6 +9,7 @@
 import type { StageName } from '../engine/core';
 import { StageFailed, type Hide, type LabRunner } from './lab-runner';
 import { heatMap } from '../engine/picture-diff';
+import type { GivenModules } from '../engine/student-code';
 
 export interface Picture {
   width: number;
@@ -58,6 +59,9 @@ export interface LabChecks {
   /** Model files the checks draw, by their name in the deployment's models/index.json;
    * whoever runs the checks hands their bytes to the runner first (LabRunner.models). */
   models?: readonly string[];
+  /** Modules the student's stages may import by file name, read only (given.ts):
+   * the same text wherever the stage is loaded, the page, the checks, the grader. */
+  given?: GivenModules;
 }
 
 // ---- seeded inputs ----------------------------------------------------------

@@ -12,12 +12,15 @@ import { STAGES, type EaselCore, type StageName } from '../engine/core';
 import { StageFrame } from '../engine/worker/stage-frame';
 import { StageSlots, type FrameLook } from '../engine/worker/stage-slots';
 import {
+  NO_GIVEN,
   loadStage,
   type LocatedError,
   type ModuleLoader,
   type StageModules,
   type StudentStage,
 } from '../engine/student-code';
+import type { LabCode } from './check-protocol';
+import type { LabChecks } from './lab-check';
 
 /** What a frame holds after the stage a check looks at: copies, the check's to keep. */
 export interface Snapshot {
@@ -81,11 +84,24 @@ export class LabRunner {
     this.frame = new StageFrame(core);
   }
 
-  /** Compiles a stage's source for the checks; the error, located, when it does not load. */
-  async load(stage: StageName, source: string, helpers: string, loader?: ModuleLoader): Promise<LocatedError | null> {
-    const loaded = await loadStage(source, helpers, loader);
-    if (!loaded.ok) return loaded.error;
-    this.own.set(STAGES.indexOf(stage), { fn: loaded.value, modules: loaded.modules, exports: loaded.exports });
+  /**
+   * Compiles the student's code for each stage the lab checks, in order, with the
+   * lab's own given modules: whatever else `code` holds, a stage imports the lab's
+   * text. `loading` hears each stage as its top level is about to run. The first
+   * stage that does not load, and its error, located; null when all load.
+   */
+  async loadLab(
+    lab: Pick<LabChecks, 'stages' | 'given'>,
+    code: LabCode,
+    loading: (stage: StageName) => void = () => {},
+    loader?: ModuleLoader,
+  ): Promise<{ stage: StageName; error: LocatedError } | null> {
+    for (const stage of lab.stages) {
+      loading(stage);
+      const loaded = await loadStage(code.stages[stage] ?? '', code.helpers, lab.given ?? NO_GIVEN, loader);
+      if (!loaded.ok) return { stage, error: loaded.error };
+      this.own.set(STAGES.indexOf(stage), { fn: loaded.value, modules: loaded.modules, exports: loaded.exports });
+    }
     return null;
   }
 

@@ -2,6 +2,7 @@
 // and hover docs, Ctrl/Cmd+Enter to run, and errors shown where they are (a wavy
 // underline, a gutter marker and a tinted line). One EditorView shows one tab's
 // EditorState at a time; each tab keeps its own state, so its own undo history.
+// A lab's given modules get a read-only state of their own (createReadOnlyState).
 import { autocompletion, closeBrackets, closeBracketsKeymap, completionKeymap } from '@codemirror/autocomplete';
 import { defaultKeymap, history, historyKeymap, indentWithTab } from '@codemirror/commands';
 import { javascript } from '@codemirror/lang-javascript';
@@ -128,6 +129,29 @@ export function createState(text: string, hooks: EditorHooks): EditorState {
     }),
   ];
   return EditorState.create({ doc: text, extensions });
+}
+
+/** A given module's text as the editor shows it: highlighted and explained like the
+ * student's own, searchable and selectable, and refusing every edit. */
+export function createReadOnlyState(text: string): EditorState {
+  return EditorState.create({
+    doc: text,
+    extensions: [
+      lineNumbers(),
+      highlightSpecialChars(),
+      drawSelection(),
+      highlightActiveLine(),
+      highlightSelectionMatches(),
+      keymap.of([...defaultKeymap, ...searchKeymap]),
+      javascript(),
+      frameAssist(),
+      darkTheme,
+      EditorView.lineWrapping,
+      hangingIndent,
+      EditorState.tabSize.of(2),
+      EditorState.readOnly.of(true),
+    ],
+  });
 }
 
 /** Offset of a 1-based line and column in `doc`, clamped into the document. */

@@ -1,4 +1,5 @@
 // The student-code panel: an editor tab per swappable stage and one for helpers.js,
+// a read-only tab for each module the page gives its stages (a lab's coverage.js),
 // Run / Stop / Reset, a mine-or-reference switch per stage, the status and errors
 // of each tab, export and import, the compare view and the live profiler.
 //
@@ -16,10 +17,12 @@ import { createState, goTo, markError, replaceAll } from './editor';
 import { downloadCode, readPicked } from './file-transfer';
 import type { HostEvent, StageHost, StageResult } from '../engine/stage-host';
 import { STAGES, type StageName } from '../engine/core';
-import type { LocatedError } from '../engine/student-code';
+import { NO_GIVEN, type GivenModules, type LocatedError } from '../engine/student-code';
+import { GivenView } from './given-view';
 import { StageProfiler } from './profiler';
 import {
   errorText,
+  givenStatusText,
   helpersStatusText,
   initialStatus,
   runawayText,
@@ -41,6 +44,9 @@ export interface PanelOptions {
   tab?: TabName;
   /** Each tab's starter code: the demo's (starters.ts) or a lab's. */
   starters: Readonly<Record<TabName, string>>;
+  /** The modules the page gives its stages (a lab's, labs/given.ts): a read-only tab
+   * each, and sent with every Run for the stage to import by file name. */
+  given?: GivenModules;
 }
 
 /** What the page (and window.easel.student) can do with a mounted panel. */
@@ -81,8 +87,15 @@ class CodePanel implements PanelHandle {
   private readonly runs = new Map<StageName, number>(); // the latest Run of each stage
   private readonly view: EditorView;
   private current: TabName;
+  private readonly given: GivenModules;
+  private readonly givenView: GivenView;
+  /** The given module shown instead of the current tab's code, or null. */
+  private viewing: string | null = null;
 
   private readonly tabButtons = new Map<TabName, HTMLButtonElement>();
+  private readonly givenButtons = new Map<string, HTMLButtonElement>();
+  private readonly toolbar: HTMLElement;
+  private readonly editorBox: HTMLElement;
   private readonly statusLine: HTMLElement;
   private readonly message: HTMLButtonElement;
   private readonly banner: HTMLElement;
@@ -108,6 +121,8 @@ class CodePanel implements PanelHandle {
   ) {
     this.lab = opts.lab ?? 'demo';
     this.starters = opts.starters;
+    this.given = opts.given ?? NO_GIVEN;
+    this.givenView = new GivenView(this.given);
     const store = opts.storage ?? browserStorage;
     this.ask = opts.confirm ?? ((m) => window.confirm(m));
     this.saver = new AutoSaver(store, this.lab, (tab, problem) => this.saved(tab, problem));
@@ -136,8 +151,15 @@ class CodePanel implements PanelHandle {
         tab === 'helpers' ? 'helpers.js' : tab,
       );
       button.addEventListener('click', () => this.show(tab));
-      button.addEventListener('keydown', (e) => this.tabKey(e, tab));
+      button.addEventListener('keydown', (e) => this.tabKey(e, button));
       this.tabButtons.set(tab, button);
+      tablist.append(button);
+    }
+    for (const name of this.givenView.names()) {
+      const button = givenTab(name);
+      button.addEventListener('click', () => this.showGiven(name));
+      button.addEventListener('keydown', (e) => this.tabKey(e, button));
+      this.givenButtons.set(name, button);
       tablist.append(button);
     }
     const run = h(
@@ -189,8 +211,8 @@ class CodePanel implements PanelHandle {
     );
     // Stays while saving is off, whatever else the panel says meanwhile.
     this.saving = h('p', { class: 'code-saving', id: 'code-saving', role: 'status', hidden: true }, '');
-    const editorBox = h('div', { class: 'code-editor', id: 'code-editor' });
-    this.view = new EditorView({ state: this.states.get(this.current)!, parent: editorBox });
+    this.editorBox = h('div', { class: 'code-editor', id: 'code-editor' });
+    this.view = new EditorView({ state: this.states.get(this.current)!, parent: this.editorBox });
     this.message = h('button', {
       type: 'button',
       class: 'code-message',
@@ -225,15 +247,17 @@ class CodePanel implements PanelHandle {
     );
     this.note = h('p', { class: 'code-note', id: 'code-note', 'aria-live': 'polite', hidden: true }, '');
 
+    this.toolbar = h('div', { class: 'code-toolbar' }, run, stop, reset, h('span', { class: 'spacer' }), this.switcher);
     this.element = h(
       'section',
       { class: 'code-panel', id: 'code-panel', 'aria-label': 'Your code' },
       h('header', { class: 'code-head' }, h('h2', {}, 'Your code'), tablist),
-      h('div', { class: 'code-toolbar' }, run, stop, reset, h('span', { class: 'spacer' }), this.switcher),
+      this.toolbar,
       this.statusLine,
       this.banner,
       this.saving,
-      editorBox,
+      this.editorBox,
+      this.givenView.element,
       this.message,
       h(
         'div',
@@ -250,9 +274,10 @@ class CodePanel implements PanelHandle {
       this.profiler.element,
     );
     container.append(this.element);
-    // Ctrl/Cmd+Enter anywhere in the panel runs the tab (the editor handles its own).
+    // Ctrl/Cmd+Enter anywhere in the panel runs the tab (the editor handles its own);
+    // a given module has nothing to run.
     this.element.addEventListener('keydown', (e) => {
-      if (e.key === 'Enter' && (e.ctrlKey || e.metaKey) && !e.defaultPrevented) {
+      if (e.key === 'Enter' && (e.ctrlKey || e.metaKey) && !e.defaultPrevented && this.viewing === null) {
         e.preventDefault();
         void this.run(this.current);
       }
@@ -342,10 +367,25 @@ class CodePanel implements PanelHandle {
   }
 
   show(tab: TabName): void {
-    if (tab === this.current) return;
-    this.states.set(this.current, this.view.state);
-    this.current = tab;
-    this.view.setState(this.states.get(tab)!);
+    if (tab === this.current && this.viewing === null) return;
+    if (this.viewing !== null) {
+      this.viewing = null;
+      this.givenView.hide();
+      this.editorBox.hidden = false;
+    }
+    if (tab !== this.current) {
+      this.states.set(this.current, this.view.state);
+      this.current = tab;
+      this.view.setState(this.states.get(tab)!);
+    }
+    this.refresh();
+  }
+
+  /** Shows a given module, read only, in place of the current tab's code. */
+  private showGiven(name: string): void {
+    this.viewing = name;
+    this.givenView.show(name);
+    this.editorBox.hidden = true;
     this.refresh();
   }
 
@@ -358,6 +398,7 @@ class CodePanel implements PanelHandle {
     for (const f of this.cleanup) f();
     this.profiler.destroy();
     this.view.destroy();
+    this.givenView.destroy();
     this.element.remove();
   }
 
@@ -366,7 +407,7 @@ class CodePanel implements PanelHandle {
   private async runStage(stage: StageName): Promise<StageResult> {
     const source = this.getCode(stage);
     const helpers = this.getCode('helpers');
-    const own = checkSource(source, 'stage');
+    const own = checkSource(source, 'stage', this.givenView.names());
     if (own) return this.syntaxError(stage, own);
     if (importsHelpers(source)) {
       const inHelpers = checkSource(helpers, 'helpers');
@@ -380,7 +421,7 @@ class CodePanel implements PanelHandle {
 
     let result: StageResult;
     try {
-      result = await this.host.setCode(stage, source, helpers);
+      result = await this.host.setCode(stage, source, helpers, this.given);
     } catch (error) {
       result = { ok: false, error: { message: error instanceof Error ? error.message : String(error) } };
     }
@@ -554,13 +595,15 @@ class CodePanel implements PanelHandle {
 
   // ---- showing the state ------------------------------------------------------
 
-  private tabKey(e: KeyboardEvent, tab: TabName): void {
+  /** The arrow keys move along the tabs, the given modules' included, round the ends. */
+  private tabKey(e: KeyboardEvent, button: HTMLButtonElement): void {
     const step = e.key === 'ArrowRight' ? 1 : e.key === 'ArrowLeft' ? -1 : 0;
     if (!step) return;
     e.preventDefault();
-    const next = TABS[(TABS.indexOf(tab) + step + TABS.length) % TABS.length];
-    this.show(next);
-    this.tabButtons.get(next)!.focus();
+    const buttons = [...this.tabButtons.values(), ...this.givenButtons.values()];
+    const next = buttons[(buttons.indexOf(button) + step + buttons.length) % buttons.length];
+    next.click();
+    next.focus();
   }
 
   private goToError(): void {
@@ -579,7 +622,7 @@ class CodePanel implements PanelHandle {
     for (const tab of TABS) {
       const button = this.tabButtons.get(tab)!;
       const s = this.statusOf(tab);
-      const selected = tab === this.current;
+      const selected = tab === this.current && this.viewing === null;
       button.setAttribute('aria-selected', String(selected));
       button.tabIndex = selected ? 0 : -1;
       button.dataset.mode =
@@ -591,6 +634,11 @@ class CodePanel implements PanelHandle {
             ? 'error'
             : s.mode;
     }
+    for (const [name, button] of this.givenButtons) {
+      button.setAttribute('aria-selected', String(name === this.viewing));
+      button.tabIndex = name === this.viewing ? 0 : -1;
+    }
+    this.toolbar.hidden = this.viewing !== null;
     const stage = isStage(this.current);
     this.switcher.hidden = !stage;
     if (stage) {
@@ -599,17 +647,39 @@ class CodePanel implements PanelHandle {
       this.referenceRadio.checked = !this.mineRadio.checked;
     }
     this.refreshStatusLine();
-    const error = this.statusOf(this.current).error;
+    const error = this.viewing === null ? this.statusOf(this.current).error : null;
     this.message.hidden = !error;
     this.message.textContent = error ? errorText(error) : '';
     this.message.disabled = !error || error.line === undefined;
   }
 
   private refreshStatusLine(): void {
+    if (this.viewing !== null) {
+      this.statusLine.textContent = givenStatusText(this.viewing);
+      this.statusLine.dataset.mode = 'given';
+      return;
+    }
     const tab = this.current;
     const s = this.statusOf(tab);
     const text = isStage(tab) ? stageStatusText(tab, s, this.getCode(tab)) : helpersStatusText(s, this.running());
     if (this.statusLine.textContent !== text) this.statusLine.textContent = text;
     this.statusLine.dataset.mode = s.error ? 'error' : s.mode;
   }
+}
+
+/** A given module's tab: its file name, marked as the lab's and read only. */
+function givenTab(name: string): HTMLButtonElement {
+  return h(
+    'button',
+    {
+      type: 'button',
+      role: 'tab',
+      class: 'code-tab code-tab-given',
+      id: `code-given-tab-${name.replace(/\.js$/, '')}`,
+      'data-given': name,
+      title: `${name} is given by the lab, read only: your stage imports it; it is not saved or exported with your code`,
+    },
+    name,
+    h('span', { class: 'code-tab-badge' }, 'read only'),
+  );
 }

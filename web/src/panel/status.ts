@@ -95,6 +95,11 @@ export function helpersStatusText(s: TabStatus, running: StageName[]): string {
   return `helpers.js · in use by ${running.join(', ')}; Run here sends it to them again`;
 }
 
+/** The status line of a given module's tab. */
+export function givenStatusText(name: string): string {
+  return `${name} · read only, given by the lab: your stage imports it from './${name}'`;
+}
+
 export function runawayText(stage: StageName): string {
   return `The ${stage} stage ran for more than 2 s — an endless loop? The render thread was restarted and every stage is on the reference. Your code is unchanged.`;
 }

@@ -30,6 +30,7 @@ import type {
 } from '../protocol';
 import type { Options } from '../options';
 import { StageWatch } from '../stage-watch';
+import type { GivenModules } from '../student-code';
 
 // A reply's value is the request's own type; the call that made it (request<T>) gives it back as that.
 type Pending = { resolve: (v: unknown) => void; reject: (e: Error) => void; method: string; sent: number };
@@ -143,8 +144,8 @@ export class Renderer {
 
   // ---- student stages (the StageHost, student-host.ts, is the way in) ----------
 
-  setCode(stage: StageName, source: string, helpers: string): Promise<SetCodeReply> {
-    return this.call({ method: 'setCode', args: [stage, source, helpers] }, true);
+  setCode(stage: StageName, source: string, helpers: string, given: GivenModules): Promise<SetCodeReply> {
+    return this.call({ method: 'setCode', args: [stage, source, helpers, given] }, true);
   }
 
   useReference(stage: StageName): Promise<void> {

@@ -15,6 +15,7 @@ import { heatMap } from '../picture-diff';
 import type { Presenter } from './present';
 import { PROFILE_ROWS, profileOf, type FrameMessage, type StageErrorMessage } from '../protocol';
 import type { Renderer } from './renderer';
+import { NO_GIVEN, givenProblem } from '../student-code';
 import { RUNAWAY_MS, Watchdog, slowestStudentStage, type WatchInputs } from './watchdog';
 
 const WATCH_INTERVAL_MS = 50;
@@ -68,7 +69,7 @@ export class StudentHost implements StageHost {
     presenter.onPresent((frame, presentMs, time) => this.presented(frame, presentMs, time));
   }
 
-  async setCode(stage: StageName, source: string, helpers: string): Promise<StageResult> {
+  async setCode(stage: StageName, source: string, helpers: string, given = NO_GIVEN): Promise<StageResult> {
     const i = STAGES.indexOf(stage);
     if (i < 0)
       return {
@@ -77,12 +78,14 @@ export class StudentHost implements StageHost {
       };
     if (typeof source !== 'string' || typeof helpers !== 'string')
       return { ok: false, error: { message: 'setCode: the source and the helpers must be strings' } };
+    const problem = givenProblem(given);
+    if (problem) return { ok: false, error: { message: `setCode: ${problem}` } };
     const ticket = ++this.tickets[i];
     this.setCodeSent[i] = performance.now();
     this.watch();
     let result: StageResult;
     try {
-      result = await this.renderer.setCode(stage, source, helpers);
+      result = await this.renderer.setCode(stage, source, helpers, given);
     } catch (error) {
       const message = error instanceof Error ? error.message : String(error);
       result = {

@@ -12,6 +12,7 @@ import { StageWatch } from '../stage-watch';
 import { messageOf, type RenderLoop, type WorkerScope } from './render-loop';
 import type { InitInfo, LoadResult, RestoreState, SetCodeReply, StudentCallReply, ToWorker } from '../protocol';
 import { checkOptions, type Options } from '../options';
+import { givenProblem, type GivenModules } from '../student-code';
 
 // Canvas 2D paints one colour per triangle, so per-pixel modes (Phong, texture,
 // bump) are lit per vertex for it, as Gouraud, and averaged over each triangle.
@@ -263,21 +264,29 @@ export class Requests {
     }
   }
 
-  private setCode(id: number, version: number, stage: StageName, source: unknown, helpers: unknown): void {
+  private setCode(
+    id: number,
+    version: number,
+    stage: StageName,
+    source: unknown,
+    helpers: unknown,
+    given: unknown,
+  ): void {
     const i = stageIndex(stage);
-    if (i < 0 || typeof source !== 'string' || typeof helpers !== 'string') {
-      this.replyError(
-        id,
-        i < 0
-          ? `setCode: ${JSON.stringify(stage)} is not a stage; the stages are: ${STAGES.join(', ')}`
-          : 'setCode: the source and the helpers must be strings',
-      );
+    const problem =
+      i < 0
+        ? `${JSON.stringify(stage)} is not a stage; the stages are: ${STAGES.join(', ')}`
+        : typeof source !== 'string' || typeof helpers !== 'string'
+          ? 'the source and the helpers must be strings'
+          : givenProblem(given);
+    if (problem !== null) {
+      this.replyError(id, `setCode: ${problem}`);
       this.loop.changed();
       return;
     }
     this.loop.begin(version);
     this.loop.slots
-      .load(i, source, helpers)
+      .load(i, source as string, helpers as string, given as GivenModules)
       .then(
         (result: SetCodeReply) => this.reply(id, result),
         (error) => this.reply(id, { ok: false, error: { message: messageOf(error) } } satisfies SetCodeReply),

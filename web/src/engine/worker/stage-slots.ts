@@ -16,6 +16,7 @@ import { StageWatch } from '../stage-watch';
 import {
   loadStage,
   locateError,
+  type GivenModules,
   type LocatedError,
   type ModuleLoader,
   type StageModules,
@@ -57,11 +58,18 @@ export class StageSlots {
     return (this.mask & (1 << stage)) !== 0;
   }
 
-  /** Compiles a stage's source (and its helpers) and puts it in the slot from the
-   * next frame on, unless the slot was given something else meanwhile. */
-  async load(stage: number, source: string, helpers: string, loader?: ModuleLoader): Promise<SetCodeResult> {
+  /** Compiles a stage's source (with its helpers and the page's given modules) and
+   * puts it in the slot from the next frame on, unless the slot was given something
+   * else meanwhile. */
+  async load(
+    stage: number,
+    source: string,
+    helpers: string,
+    given: GivenModules,
+    loader?: ModuleLoader,
+  ): Promise<SetCodeResult> {
     const ticket = ++this.latest[stage];
-    const loaded = await loadStage(source, helpers, loader);
+    const loaded = await loadStage(source, helpers, given, loader);
     if (!loaded.ok) return loaded;
     if (ticket === this.latest[stage]) this.set(stage, loaded.value, loaded.modules, loaded.exports);
     return { ok: true };

@@ -6,6 +6,7 @@
 // the eye, where a blend on the screen is not a blend on the surface.
 import { closePicturesFinding, between, show, type Finding } from '../lab-check';
 import { defineLab } from '../define-lab';
+import { COVERAGE } from '../given';
 import { seeded } from '../seeded.js';
 import type { Material, Options } from '../../engine/options';
 import type { LabRunner } from '../lab-runner';
@@ -183,6 +184,7 @@ export default defineLab({
   scene,
   view,
   stages: ['raster'],
+  given: COVERAGE,
   checks: [
     {
       id: 'diffuse',

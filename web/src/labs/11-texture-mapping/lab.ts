@@ -3,6 +3,7 @@
 // nearest or bilinear, coordinates outside [0, 1] wrapped by repeat or clamp.
 import { closePicturesFinding, compareNumbers, numbersFinding, pictureOf, type Finding } from '../lab-check';
 import { defineLab } from '../define-lab';
+import { COVERAGE } from '../given';
 import type { LabRunner } from '../lab-runner';
 import { LAB_BACKGROUND, type LabScene } from '../../engine/lab-scene';
 import type { Options } from '../../engine/options';
@@ -176,6 +177,7 @@ export default defineLab({
   view,
   models: ['spot'],
   stages: ['raster'],
+  given: COVERAGE,
   checks: [
     {
       id: 'perspective',

@@ -2,6 +2,7 @@
 // height map. The surface is not moved; only the light sees the bumps.
 import { closePicturesFinding, type Finding } from '../lab-check';
 import { defineLab } from '../define-lab';
+import { COVERAGE } from '../given';
 import type { Edit, LabRunner } from '../lab-runner';
 import { LAB_BACKGROUND, type LabScene } from '../../engine/lab-scene';
 import type { Options } from '../../engine/options';
@@ -262,6 +263,7 @@ export default defineLab({
   scene,
   view,
   stages: ['raster'],
+  given: COVERAGE,
   checks: [
     {
       id: 'bricks',

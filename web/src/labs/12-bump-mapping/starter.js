@@ -1,86 +1,69 @@
 // Lab 12: Bump mapping. Per-pixel Phong with the normal tilted by the
 // slope of a height map, along the surface's +u and +v directions.
 //
-// Given: the rasterizer and depth test (Labs 6 and 7), perspective-
-// correct weights and the texture sampler (Lab 11), the Phong model
-// (Lab 10), small vector helpers. Yours: which way +v runs on each
-// triangle, the tangent made perpendicular to the normal again, the
-// height map's slope, and the tilted normal.
+// Given: coverage and the depth test (Labs 6 and 7), in the
+// coverage.js tab, which calls setUp once per triangle and shadePixel
+// for every pixel it draws; here, the perspective-correct weights and
+// the texture sampler (Lab 11), the Phong model (Lab 10), small vector
+// helpers. Yours: which way +v runs on each triangle, the tangent made
+// perpendicular to the normal again, the height map's slope, and the
+// tilted normal.
 //
 // frame.heightMap holds one height in [0, 1] per texel of
 // frame.texture (same size, same wrap); frame.tangents a unit +u
 // direction per vertex, view space, like frame.normals.
+import { drawTriangles } from './coverage.js';
 
 export default function raster(frame) {
-  for (let i = 0; i < frame.drawCount; i++) drawTriangle(frame, i);
+  drawTriangles(frame, setUp, shadePixel);
 }
 
-function edge(ax, ay, bx, by, px, py) {
-  return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
-}
-
-function bias(ax, ay, bx, by) {
-  return (ay === by && bx > ax) || by < ay ? 0 : -1;
-}
-
-const f32 = Math.fround;
 // How far one height unit per texel tilts the normal (the reference's).
 const BUMP_SCALE = 2;
 
 // Scratch vectors, made once.
-const P = [0, 0, 0], N = [0, 0, 0], T = [0, 0, 0], B = [0, 0, 0], albedo = [0, 0, 0], lit = [0, 0, 0], slope = [0, 0];
+const P = [0, 0, 0], N = [0, 0, 0], T = [0, 0, 0], B = [0, 0, 0], albedo = [0, 0, 0], slope = [0, 0];
 const e1 = [0, 0, 0], e2 = [0, 0, 0], dPdv = [0, 0, 0];
 
-function drawTriangle(frame, i) {
-  const { screenXY: xy, drawTris, width, height, color, depth, positions: pos, normals: nrm, tangents: tan, uvs, texture, heightMap } = frame;
-  let a = drawTris[3 * i], b = drawTris[3 * i + 1], c = drawTris[3 * i + 2];
-  let ax = xy[2 * a], ay = xy[2 * a + 1], bx = xy[2 * b], by = xy[2 * b + 1], cx = xy[2 * c], cy = xy[2 * c + 1];
-  let area = edge(ax, ay, bx, by, cx, cy);
-  if (area === 0) return;
-  if (area < 0) {
-    [b, c, bx, cx, by, cy] = [c, b, cx, bx, cy, by];
-    area = -area;
-  }
-  const minX = Math.max(0, (Math.min(ax, bx, cx) + 127) >> 8), maxX = Math.min(width - 1, (Math.max(ax, bx, cx) - 128) >> 8);
-  const minY = Math.max(0, (Math.min(ay, by, cy) + 127) >> 8), maxY = Math.min(height - 1, (Math.max(ay, by, cy) - 128) >> 8);
-  const bias0 = bias(bx, by, cx, cy), bias1 = bias(cx, cy, ax, ay), bias2 = bias(ax, ay, bx, by);
-  const za = frame.screenZ[a], dzb = (frame.screenZ[b] - za) / area, dzc = (frame.screenZ[c] - za) / area;
-  const wa = frame.screenInvW[a], wb = frame.screenInvW[b], wc = frame.screenInvW[c];
+// The triangle's corners: their numbers, their 1/w and their texture
+// coordinates; which way +v runs on it.
+let a = 0, b = 0, c = 0;
+let wa = 0, wb = 0, wc = 0;
+let ua = 0, ub = 0, uc = 0, va = 0, vb = 0, vc = 0;
+let handedness = 1;
+
+function setUp(frame, ia, ib, ic) {
+  const { positions: pos, normals: nrm, tangents: tan, uvs, texture, screenInvW } = frame;
+  a = ia, b = ib, c = ic;
+  wa = screenInvW[a], wb = screenInvW[b], wc = screenInvW[c];
   const repeat = texture.wrap === 'repeat';
   const su = repeat ? Math.floor(uvs[2 * a]) : 0, sv = repeat ? Math.floor(uvs[2 * a + 1]) : 0;
-  const ua = uvs[2 * a] - su, ub = uvs[2 * b] - su, uc = uvs[2 * c] - su;
-  const va = uvs[2 * a + 1] - sv, vb = uvs[2 * b + 1] - sv, vc = uvs[2 * c + 1] - sv;
+  ua = uvs[2 * a] - su, ub = uvs[2 * b] - su, uc = uvs[2 * c] - su;
+  va = uvs[2 * a + 1] - sv, vb = uvs[2 * b + 1] - sv, vc = uvs[2 * c + 1] - sv;
 
   // TODO: which way +v runs on this triangle, +1 when along
   // cross(n, t), -1 when against it (see "Which way v runs"). The
   // scratch vectors e1, e2, dPdv are yours to use.
-  const handedness = 1;
+  handedness = 1;
+}
 
-  for (let y = minY; y <= maxY; y++) {
-    for (let x = minX; x <= maxX; x++) {
-      const px = 256 * x + 128, py = 256 * y + 128;
-      const e0 = edge(bx, by, cx, cy, px, py), eb = edge(cx, cy, ax, ay, px, py), ec = edge(ax, ay, bx, by, px, py);
-      if (e0 + bias0 < 0 || eb + bias1 < 0 || ec + bias2 < 0) continue;
-      const p = y * width + x;
-      const z = f32(za + (eb * dzb + ec * dzc));
-      if (depth && !(z < depth[p])) continue;
-      if (depth) depth[p] = z;
-      const q0 = (e0 / area) * wa, q1 = (eb / area) * wb, q2 = (ec / area) * wc;
-      const s = q0 + q1 + q2;
-      const k0 = q0 / s, k1 = q1 / s, k2 = q2 / s;
-      blend(P, pos, a, b, c, k0, k1, k2);
-      normalize(blend(N, nrm, a, b, c, k0, k1, k2));
-      blend(T, tan, a, b, c, k0, k1, k2);
-      const u = k0 * ua + k1 * ub + k2 * uc, v = k0 * va + k1 * vb + k2 * vc;
-      // TODO: make T perpendicular to N again and unit length (when it
-      // has any length left), take the height map's slope at (u, v),
-      // and tilt N by it along T and along +v; N stays unit length.
+/** The lit colour at the pixel whose screen barycentrics are l0, l1, l2, into out. */
+function shadePixel(frame, l0, l1, l2, out) {
+  const { positions: pos, normals: nrm, tangents: tan, texture } = frame;
+  // Perspective-correct weights (Lab 11).
+  const q0 = l0 * wa, q1 = l1 * wb, q2 = l2 * wc;
+  const s = q0 + q1 + q2;
+  const k0 = q0 / s, k1 = q1 / s, k2 = q2 / s;
+  blend(P, pos, a, b, c, k0, k1, k2);
+  normalize(blend(N, nrm, a, b, c, k0, k1, k2));
+  blend(T, tan, a, b, c, k0, k1, k2);
+  const u = k0 * ua + k1 * ub + k2 * uc, v = k0 * va + k1 * vb + k2 * vc;
+  // TODO: make T perpendicular to N again and unit length (when it
+  // has any length left), take the height map's slope at (u, v), and
+  // tilt N by it along T and along +v; N stays unit length.
 
-      sample(texture, u, v, albedo);
-      phong(lit, P, N, albedo, frame.material, frame.lights);
-      color[p] = frame.rgba(lit[0], lit[1], lit[2]);
-    }
-  }
+  sample(texture, u, v, albedo);
+  phong(out, P, N, albedo, frame.material, frame.lights);
 }
 
 // TODO: the height map's slope at (u, v), height units per texel,

@@ -141,6 +141,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     lab: key,
     tab: lab.stages[0],
     starters,
+    given: lab.given,
   });
   return {
     setCode: (stage, source) => panel!.setCode(stage as (typeof lab.stages)[number], source),
@@ -170,8 +171,8 @@ function referenceTabs(lab: BuiltLab): Record<StageName, string> {
 /** The host the panel runs code through, with the checks after every Run that compiled. */
 function checkAfterRun(host: StageHost, ran: () => void, toReference: () => void): StageHost {
   return {
-    async setCode(stage, source, helpers) {
-      const result = await host.setCode(stage, source, helpers);
+    async setCode(stage, source, helpers, given) {
+      const result = await host.setCode(stage, source, helpers, given);
       if (result.ok) ran();
       return result;
     },
