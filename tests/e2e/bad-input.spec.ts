@@ -12,7 +12,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from '@playwright/test';
-import { expect, openEasel, test } from './fixtures';
+import { expect, openEasel, openLabs, test } from './fixtures';
 
 const shots = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../test-results/bad-input');
 const MiB = 2 ** 20;
@@ -407,6 +407,34 @@ test('imports that are not code files, and storage that is full, keep the code i
     await expect.poll(saved).toBe(await codeOf(page, 'raster'));
     await framesKeepComing(page);
   });
+  expect(pageErrors).toEqual([]);
+});
+
+test('7c. site data blocked on a static host: the demo and the labs start, on the transfer path, saying why', async ({
+  page,
+  staticURL,
+  pageErrors,
+}) => {
+  // Reading window.localStorage or sessionStorage throws, as with site data blocked;
+  // without session storage the one reload that isolates the page cannot be marked.
+  await page.addInitScript(() => {
+    const refuse = () => {
+      throw new DOMException('Access is denied for this document.', 'SecurityError');
+    };
+    for (const name of ['localStorage', 'sessionStorage']) Object.defineProperty(window, name, { get: refuse });
+  });
+  await openEasel(page, `${staticURL}/`);
+  expect(await page.evaluate(() => window.easel.stats().path)).toBe('transfer');
+  await expect(page.locator('#path')).toHaveAttribute(
+    'title',
+    /not isolated: the browser keeps no session storage for the site, so the page cannot reload to be isolated/,
+  );
+  await framesKeepComing(page);
+  await openLabs(page, `${staticURL}/labs.html`);
+  await expect(page.locator('.lab-card')).not.toHaveCount(0);
+  await openLabs(page, `${staticURL}/labs.html#/01-transformations`);
+  await expect(page.locator('#lab-checks-summary')).not.toHaveText(/Running/, { timeout: 60_000 });
+  await expect(page.locator('.lab-check').first()).toBeVisible();
   expect(pageErrors).toEqual([]);
 });
 

@@ -16,21 +16,41 @@ export function isolationNote(): string {
   return note;
 }
 
+/** Runs `use` on the page's session storage; false where the browser refuses it
+ * (site data blocked: then even reading window.sessionStorage throws; or full). */
+function withSession(use: (store: Storage) => void): boolean {
+  try {
+    use(window.sessionStorage);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
 /**
  * Resolves once the page can start: 'isolated', or 'not isolated' (see
- * isolationNote). Never resolves when it reloads the page to be isolated.
+ * isolationNote). Never resolves when it reloads the page to be isolated. Never
+ * rejects: whatever fails, the page can start on the transfer path.
  */
 export async function isolatePage(): Promise<'isolated' | 'not isolated'> {
   if (self.crossOriginIsolated) {
-    sessionStorage.removeItem(RELOADED);
+    withSession((store) => store.removeItem(RELOADED));
     return 'isolated';
   }
   if (!window.isSecureContext || !('serviceWorker' in navigator)) {
     note = 'service workers are unavailable here';
     return 'not isolated';
   }
-  if (sessionStorage.getItem(RELOADED)) {
-    sessionStorage.removeItem(RELOADED);
+  // The reload is marked in session storage, so that it happens once: where the
+  // mark cannot be kept, it is not tried.
+  const noSession = 'the browser keeps no session storage for the site, so the page cannot reload to be isolated';
+  let reloaded = false;
+  if (!withSession((store) => (reloaded = store.getItem(RELOADED) !== null))) {
+    note = noSession;
+    return 'not isolated';
+  }
+  if (reloaded) {
+    withSession((store) => store.removeItem(RELOADED));
     note = 'the service worker did not isolate the page';
     return 'not isolated';
   }
@@ -43,7 +63,10 @@ export async function isolatePage(): Promise<'isolated' | 'not isolated'> {
     note = `the service worker did not start (${error instanceof Error ? error.message : String(error)})`;
     return 'not isolated';
   }
-  sessionStorage.setItem(RELOADED, '1');
+  if (!withSession((store) => store.setItem(RELOADED, '1'))) {
+    note = noSession;
+    return 'not isolated';
+  }
   location.reload();
   return new Promise(() => {});
 }

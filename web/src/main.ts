@@ -9,9 +9,7 @@ import { Demo } from './ui/demo';
 import { makeFoldable } from './ui/side-panels';
 
 async function start() {
-  // Where the browser refuses the page its storage (site data blocked), even
-  // sessionStorage throws, and isolating with it: the page runs as it is.
-  await isolatePage().catch((error) => console.warn('not isolated:', error));
+  await isolatePage();
   const root = document.getElementById('app')!;
   // The code panel (CodeMirror, acorn) and its starters load while the render thread starts.
   const panelModule = Promise.all([import('./panel/panel'), import('./panel/starters')]);

@@ -3,6 +3,7 @@
 import { h } from '../../ui/dom';
 import { BUILT, PLANNED, type BuiltLab } from '../catalog';
 import { loadProgress } from '../progress';
+import { browserStorage } from '../../panel/storage';
 
 export function mountIndex(root: HTMLElement): void {
   const rows = [
@@ -47,7 +48,7 @@ export function mountIndex(root: HTMLElement): void {
 function built(lab: BuiltLab): HTMLElement {
   const key = lab.key;
   const total = lab.checks.length;
-  const progress = loadProgress(window.localStorage, key);
+  const progress = loadProgress(browserStorage, key);
   const passed = progress?.passed ?? 0;
   const state = !progress
     ? 'not started'

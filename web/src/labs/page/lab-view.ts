@@ -20,6 +20,7 @@ import { FrameBar } from '../../ui/frame-bar';
 import type { BuiltLab } from '../catalog';
 import type { LabChecker } from '../checker';
 import { loadProgress, progressOf, saveProgress } from '../progress';
+import { browserStorage } from '../../panel/storage';
 import type { LabPageControls } from './automation';
 import { renderInstructions } from './markdown';
 import { turnByStudent } from './student-orbit';
@@ -61,7 +62,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   await showScene(lab.scene, lab.view.camera);
   await renderer.set({ ...SIZE, background: LAB_BACKGROUND, ...lab.view });
 
-  const checks = new CheckList(lab.checks, loadProgress(window.localStorage, key), () => void runChecks());
+  const checks = new CheckList(lab.checks, loadProgress(browserStorage, key), () => void runChecks());
   const text = h('article', { class: 'lab-text', id: 'lab-text' });
   text.innerHTML = renderInstructions(lab.instructions, (name) => FIGURES[`../${key}/figures/${name}`]);
   // What the picture shows of the student's own functions, and why not where it does not.
@@ -117,7 +118,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     try {
       const results = await running;
       checks.results(results);
-      saveProgress(window.localStorage, key, progressOf(results));
+      saveProgress(browserStorage, key, progressOf(results));
       return results;
     } catch (error) {
       checks.failed(error instanceof Error ? error.message : String(error));
