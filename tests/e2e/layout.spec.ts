@@ -53,7 +53,7 @@ async function codePanelWhole(page: Page): Promise<void> {
   const status = page.locator('#code-status');
   await expect(status).not.toBeEmpty();
   expect(await status.evaluate((e) => e.scrollHeight <= e.clientHeight + 1), 'the status line is not cut').toBe(true);
-  await apart({ 'status line': status, editor: page.locator('.code-editor'), tabs: page.locator('.code-tabs') });
+  await apart({ 'status line': status, editor: page.locator('#code-editor'), tabs: page.locator('.code-tabs') });
 }
 
 for (const viewport of [
