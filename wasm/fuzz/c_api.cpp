@@ -343,10 +343,22 @@ void read_back(FuzzedDataProvider& in) {
     answered(-1, "easel_gunzip");
 }
 
+// The pixel inspector on whatever frame was drawn last (or none, or one that failed):
+// a JSON object, or null with a message.
+void inspect(FuzzedDataProvider& in) {
+  const char* story = easel_inspect(in.ConsumeIntegralInRange(-1, 96), in.ConsumeIntegralInRange(-1, 72));
+  if (!story) {
+    answered(-1, "easel_inspect");
+    return;
+  }
+  const size_t n = std::strlen(story);
+  FUZZ_REQUIRE(n >= 2 && story[0] == '{' && story[n - 1] == '}', "easel_inspect gave something other than an object");
+}
+
 using Op = void (*)(FuzzedDataProvider&);
 const Op kOps[] = {load_shape, load_builtin,    load_bytes, load_mesh,    add_object, transform_object,
                    set_size,   set_enumeration, set_camera, set_material, set_lights, set_texture,
-                   frame,      outside_frame,   reference,  read_back};
+                   frame,      outside_frame,   reference,  read_back,    inspect};
 
 // Every input starts from the same state. The texture is set too: the API has no
 // call that takes one away.

@@ -53,6 +53,16 @@ std::string g_error;
 std::string g_warnings;  // of the last load that succeeded
 int g_lastStage = -2;    // -2: between frames; -1: frame begun, no stage run yet
 
+// The scene the last frame was drawn from, for the pixel inspector, which reads the
+// frame's streams and, through the frame, the scene's texture and height map: it
+// tells the story only of a frame of the module's own stages whose scene is still
+// the one it was drawn from.
+struct Framed {
+  bool own = false;  // a frame of the stages (not one the page's renderer drew)
+  uint32_t geometry = 0, texture = 0;
+};
+Framed g_framed;
+
 int fail(std::string message) {
   g_error = std::move(message);
   return -1;
@@ -372,6 +382,7 @@ EXPORT int easel_frame_begin(int target) {
   if (in_frame()) return fail("frame_begin: the previous frame has not ended");
   if (target < 0 || target > 1) return fail("frame_begin: target must be 0 or 1");
   g_pipeline.beginFrame(target);
+  g_framed = {true, g_scene.version, g_scene.textureVersion};
   g_lastStage = -1;
   return 0;
 }
@@ -407,6 +418,7 @@ EXPORT int easel_frame_begin_outside(int target) {
   if (in_frame()) return fail("frame_begin_outside: the previous frame has not ended");
   if (target < 0 || target > 1) return fail("frame_begin_outside: target must be 0 or 1");
   g_pipeline.beginOutsideFrame(target);
+  g_framed.own = false;
   g_lastStage = kStageCount - 1;
   return 0;
 }
@@ -769,4 +781,60 @@ EXPORT int easel_error(int target, double* out) {
   g_pipeline.options.debug = debug;
   if (drawn || easel_render(target)) return -1;
   return error_out(g_pipeline.colorBuffer(target), g_pipeline.colorBuffer(1 - target), out);
+}
+
+// ---- The pixel inspector ----
+
+#include "pipeline/inspect.h"
+
+namespace {
+std::string g_inspection;
+
+// Whether every number of the draw list lies within the streams the inspector reads
+// by it. A frame drawn by the reference stages, or checked after a student's, always
+// holds; one the page ended early, or drew whole with its own renderer, may not.
+bool draw_list_fits(const Frame& f) {
+  const size_t n = f.screenZ.size();
+  const auto holds = [n](const Stream<float>& s, size_t width) { return s.empty() || s.size() >= width * n; };
+  if (f.screenXY.size() < 2 * n || f.screenInvW.size() < n || f.position.size() < 3 * n || !holds(f.normal, 3) ||
+      !holds(f.color, 3) || !holds(f.uv, 2) || !holds(f.tangent, 3) || f.drawTris.size() != 3 * f.drawIds.size())
+    return false;
+  const uint32_t T = f.list->triangleCount();
+  if (f.options->shading == Shading::Flat && f.faceColor.size() < 3 * size_t(T)) return false;
+  const bool textured = f.options->shading == Shading::Textured || f.options->shading == Shading::Bump;
+  if (textured && f.texture && f.uv.empty()) return false;
+  for (uint32_t v : f.drawTris)
+    if (v >= n) return false;
+  for (uint32_t t : f.drawIds)
+    if (t >= T) return false;
+  return true;
+}
+
+// Why the last frame has no pixel story to tell, or null.
+const char* uninspectable(const Frame& f) {
+  if (!f.options) return "no frame has been drawn yet";
+  if (!g_framed.own) return "the last frame was drawn by the page's renderer, not the stages";
+  if (g_framed.geometry != g_scene.version || g_framed.texture != g_scene.textureVersion)
+    return "the scene changed since the last frame (a model, mesh, object or texture); draw one first";
+  if (f.options->shading == Shading::Wireframe) return "a wireframe frame draws no triangles";
+  if (f.options->debug != Debug::None) return "a debug view is on; inspect a frame drawn without one";
+  if (f.options->raster != RasterVariant::HalfSpace)
+    return "the story is the half-space raster's; the frame used 'dda'";
+  if (f.target.width != g_pipeline.options.width || f.target.height != g_pipeline.options.height)
+    return "the size changed since the last frame; draw one first";
+  if (!draw_list_fits(f)) return "the last frame's draw list does not fit its streams; draw a whole frame first";
+  return nullptr;
+}
+}  // namespace
+
+EXPORT const char* easel_inspect(int x, int y) {
+  if (in_frame()) return fail("inspect: a frame is being drawn"), nullptr;
+  const Frame& f = g_pipeline.frame();
+  if (const char* why = uninspectable(f)) return fail(std::string("inspect: ") + why), nullptr;
+  if (x < 0 || y < 0 || x >= f.target.width || y >= f.target.height)
+    return fail("inspect: pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                std::to_string(f.target.width) + "x" + std::to_string(f.target.height) + " picture"),
+           nullptr;
+  g_inspection = inspect_pixel(f, x, y);
+  return g_inspection.c_str();
 }

@@ -194,6 +194,12 @@ const double* easel_reference_screen_xy(void);
 int easel_reference_probe(int x, int y, double* out);
 int easel_picture_error(const uint32_t* picture, const uint32_t* ids, double* out);
 int easel_error(int target, double* out);
+
+// ---- The pixel inspector -----------------------------------------------------
+// The story of pixel (x, y), row 0 at the top, in the frame last drawn (with the
+// half-space raster, between frames): JSON, kept until the next call; null with a
+// message for a pixel outside the picture or a frame with no triangles to inspect.
+const char* easel_inspect(int x, int y);
 #ifdef __cplusplus
 }
 #endif

@@ -25,6 +25,7 @@ import {
   type Options,
 } from './options';
 import type { EaselModule } from './easel-module';
+import type { PixelStory } from './pixel-story';
 
 export const STAGES = ['object', 'world', 'view', 'screen', 'raster'] as const;
 export type StageName = (typeof STAGES)[number];
@@ -458,6 +459,30 @@ export class EaselCore {
       faceColors: f32(m._easel_face_colors(), m._easel_stat_triangles_in() * 3),
       vertexColors: f32(m._easel_vertex_colors(), vertices * 3),
     };
+  }
+
+  // ---- The pixel inspector ----------------------------------------------------
+
+  /** Throws unless (x, y) is a pixel of the picture, naming what is wrong. */
+  checkPixel(x: unknown, y: unknown): void {
+    for (const [name, v] of [
+      ['x', x],
+      ['y', y],
+    ] as const)
+      if (!Number.isInteger(v))
+        throw new Error(`inspect: ${name} must be a whole number of pixels, not ${JSON.stringify(v)}`);
+    const [px, py] = [x as number, y as number];
+    if (px < 0 || py < 0 || px >= this.width || py >= this.height)
+      throw new Error(`inspect: pixel (${px}, ${py}) is outside the ${this.width}x${this.height} picture`);
+  }
+
+  /** The story of pixel (x, y), row 0 at the top, in the frame last drawn (pixel-story.ts),
+   * without the object- and world-space corners, which the frame no longer holds. */
+  inspect(x: number, y: number): PixelStory {
+    this.checkPixel(x, y);
+    const p = this.module._easel_inspect(x, y);
+    if (!p) throw new Error(this.lastError());
+    return JSON.parse(this.module.UTF8ToString(p));
   }
 
   // ---- Memory ---------------------------------------------------------------

@@ -143,4 +143,7 @@ export interface EaselModule {
   _easel_reference_probe(x: number, y: number, out: Pointer): number;
   _easel_picture_error(picture: Pointer, ids: Pointer, out: Pointer): number;
   _easel_error(target: number, out: Pointer): number;
+
+  // The pixel inspector
+  _easel_inspect(x: number, y: number): Pointer;
 }

@@ -99,7 +99,9 @@ export type WorkerCall =
   // A function the student's stage module exports, called with structured-cloneable
   // arguments under the watchdog (lab 5's orbit): see StudentCallReply.
   | { method: 'studentCall'; args: [stage: StageName, name: string, input: unknown[]] }
-  | { method: 'error'; args: [] };
+  | { method: 'error'; args: [] }
+  // The pixel inspector: the story of one pixel of the frame shown (pixel-story.ts).
+  | { method: 'inspect'; args: [x: number, y: number] };
 
 /** The model a restarted render thread loads again: by name, or the very bytes or mesh. */
 export type ModelSource =

@@ -4,6 +4,7 @@
 import type { Demo } from './demo';
 import { SHAPES, STAGES, type MeshInput, type Stats } from '../engine/core';
 import { isShape } from '../engine/models';
+import type { PixelStory } from '../engine/pixel-story';
 import { studentAutomation, type EaselStudent } from './student-automation';
 import { studentHost } from '../engine/page/student-host';
 import { checkOptions, checkSize, type CameraOptions, type Options } from '../engine/options';
@@ -52,6 +53,8 @@ export interface Easel {
   camera(): CameraOptions;
   /** Resolves once a frame showing every change made so far is on the canvas. */
   frame(): Promise<void>;
+  /** The story of pixel (x, y), row 0 at the top, in the frame shown (engine/pixel-story.ts). */
+  inspect(x: number, y: number): Promise<PixelStory>;
   /** The code panel, driven without the keyboard (student-automation.ts). */
   student: EaselStudent;
 }
@@ -193,6 +196,14 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
     async frame() {
       await ready;
       await framePresented();
+    },
+
+    async inspect(x, y) {
+      await ready;
+      const { demo } = need();
+      if (!demo.presenter.presentedFrames) throw new Error('inspect: no frame is shown yet; await easel.frame() first');
+      await framePresented();
+      return demo.renderer.inspect(x, y);
     },
 
     student: studentAutomation(ready, () => {

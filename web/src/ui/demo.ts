@@ -13,6 +13,7 @@ import { acceptFileDrops, acceptPageDrops } from './file-drop';
 import { materialNote, modelFileProblem } from './model-file';
 import { OrbitControls } from './orbit-controls';
 import { FrameBar } from './frame-bar';
+import { Inspector } from './inspector';
 import { SettingsPanel, type SettingsModel, type SettingsState } from './settings-panel';
 
 const MIN_SIZE = 64;
@@ -25,6 +26,7 @@ export class Demo {
   readonly frameBar: FrameBar;
   readonly errors: ErrorBox;
   readonly state: SettingsState;
+  readonly inspector: Inspector;
   private readonly viewport: HTMLElement;
   private readonly modelNames: string[];
   private resizeTimer = 0;
@@ -72,6 +74,7 @@ export class Demo {
         ['← → ↑ ↓', 'rotate'],
         ['+ −', 'zoom'],
         ['R', 'reset view'],
+        ['I', 'inspect'],
       ].map(([key, what]) => h('span', {}, h('kbd', {}, key), ` ${what}`)),
     );
     this.viewport = h(
@@ -80,7 +83,8 @@ export class Demo {
       h('div', { class: 'stage' }, this.frameBar.element, frame, keys),
       this.errors.element,
     );
-    root.append(h('div', { class: 'app' }, this.viewport, this.settings.element));
+    const app = h('div', { class: 'app' }, this.viewport, this.settings.element);
+    root.append(app);
     // The Benchmarks view (ui/benchmarks/), opened from the settings panel.
     const benchmarks = new BenchmarksView(() => this.restorer());
     this.settings.element.querySelector('footer')!.before(benchmarks.opener);
@@ -90,6 +94,15 @@ export class Demo {
 
     this.orbit = new OrbitControls(canvas);
     this.orbit.onChange = (camera) => void this.send({ camera });
+    this.inspector = new Inspector(canvas, frame, {
+      renderer,
+      orbit: this.orbit,
+      continuous: () => this.state.continuous,
+      setContinuous: (on) => this.setContinuous(on),
+    });
+    keys.append(this.inspector.button);
+    presenter.onPresent(() => this.inspector.shown());
+    app.append(this.inspector.panel);
     new ResizeObserver(() => this.fitLater()).observe(this.viewport);
 
     this.settings.update(this.state);

@@ -30,6 +30,9 @@ export class OrbitControls {
    * student's own orbit); the arrow keys count as a drag of ten pixels. */
   turnBy: ((dx: number, dy: number) => void) | null = null;
 
+  /** Off while the picture is inspected (inspector.ts): the camera holds still. */
+  enabled = true;
+
   private element: HTMLElement;
   private home = { target: [0, 0, 0], distance: 3 };
   private drag: { id: number; x: number; y: number; pan: boolean } | null = null;
@@ -171,7 +174,7 @@ export class OrbitControls {
   private flushOnFrame = (): void => this.flush();
 
   private pointerDown = (e: PointerEvent): void => {
-    if (this.drag) return;
+    if (this.drag || !this.enabled) return;
     const pan = e.button === 2 || e.button === 1 || e.shiftKey;
     this.drag = { id: e.pointerId, x: e.clientX, y: e.clientY, pan };
     this.element.setPointerCapture(e.pointerId);
@@ -198,6 +201,7 @@ export class OrbitControls {
 
   private wheel = (e: WheelEvent): void => {
     e.preventDefault();
+    if (!this.enabled) return;
     const lines = e.deltaMode === 1 ? 33 : e.deltaMode === 2 ? 400 : 1;
     this.zoom(Math.exp(e.deltaY * lines * 0.0015));
   };
@@ -206,7 +210,7 @@ export class OrbitControls {
     const t = e.target as HTMLElement | null;
     if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' || t.isContentEditable))
       return;
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.ctrlKey || e.metaKey || e.altKey || !this.enabled) return;
     const step = 10; // pixels of drag: 5 degrees
     switch (e.key) {
       case 'ArrowLeft':

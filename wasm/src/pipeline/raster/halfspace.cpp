@@ -2,15 +2,13 @@
 // side of all three edges, decided exactly in integers, with the top-left rule for
 // centres that fall on an edge. The reference's coverage, bit for bit.
 //
-// Why integers: vertices arrive snapped to 1/256 pixel (24.8 fixed point) and pixel
-// centres sit at 128/256 past each integer, so every edge function value below is
-// an exact integer. There is no rounding at all in deciding coverage; two triangles
-// that share an edge evaluate the same function with opposite sign, so each pixel
-// along it goes to exactly one of them.
+// The edge functions, their int64 set-up and the fill rule are in edges.h, which
+// the pixel inspector shares.
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 
+#include "pipeline/raster/edges.h"
 #include "pipeline/raster/fragment.h"
 #include "pipeline/raster/raster.h"
 
@@ -18,49 +16,12 @@ namespace easel {
 
 namespace {
 
-using raster::PlaneDepth;
+using raster::Corners;
+using raster::Edge;
 using raster::nearer;
+using raster::PlaneDepth;
 using raster::write_fragment;
 using raster::write_fragments;
-
-// The edge function of the directed edge a -> b at point p (all in subpixels):
-//   E(p) = (b - a) x (p - a) = (bx - ax)(py - ay) - (by - ay)(px - ax).
-// It is twice the signed area of (a, b, p): zero on the edge's line, and of one sign
-// on each side. With y pointing down, E > 0 on the right of the edge as it is drawn
-// on screen (for a -> b going right, "right" is below: E = dx * (py - ay) > 0).
-//
-// Why int64: inside the guard band a coordinate difference needs up to 23 bits
-// (|x| < 2^14 pixels = 2^22 subpixels, and a difference doubles that), so a product
-// needs 46 bits and the sum 47. int32 would overflow for triangles only ~180 pixels
-// across. Edges are set up in int64 always; the pixel loop (fill, below) runs in
-// int32 when the triangle is small enough for that to be exact, which most are.
-struct Edge {
-  int64_t w;             // E at the current pixel centre, plus the fill-rule bias
-  int64_t stepX, stepY;  // change of E one pixel right, one pixel down
-  int64_t bias;          // 0 or -1, taken off again for the barycentric
-};
-
-// Top-left rule. After orientation (below) the interior is where E > 0 for all three
-// edges. A pixel centre exactly on an edge (E == 0) is inside only if the edge is a
-// top edge or a left edge:
-//   top:  exactly horizontal with the third vertex below it. Interior below means
-//         E = dx * (py - ay) > 0 for py > ay, so dx > 0: ay == by and bx > ax.
-//   left: the interior is to its right as the edge runs, and on the left side of a
-//         triangle that happens when the edge runs upwards: by < ay.
-// Bias: covered iff E + bias >= 0, with bias 0 on a top-left edge (accept E == 0)
-// and -1 otherwise (E is an integer, so E - 1 >= 0 is E > 0). Then one sign test
-// of (w0 | w1 | w2) decides a pixel.
-inline int64_t fill_bias(int32_t ax, int32_t ay, int32_t bx, int32_t by) {
-  bool top = ay == by && bx > ax;
-  bool left = by < ay;
-  return (top || left) ? 0 : -1;
-}
-
-inline Edge make_edge(int32_t ax, int32_t ay, int32_t bx, int32_t by, int64_t px, int64_t py) {
-  int64_t dx = int64_t(bx) - ax, dy = int64_t(by) - ay;
-  int64_t bias = fill_bias(ax, ay, bx, by);
-  return {dx * (py - ay) - dy * (px - ax) + bias, -dy * kSubpixel, dx * kSubpixel, bias};
-}
 
 // Pixel i's centre is at i*256 + 128 subpixels. The first centre at or right of a
 // (subpixel) coordinate c is ceil((c - 128) / 256) = (c + 127) >> 8, the last one at
@@ -174,9 +135,9 @@ __attribute__((noinline)) uint64_t fill4(const Framebuffer& target, S& shader, c
 template <class S>
 uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id) {
   const Framebuffer& t = f.target;
-  const int32_t* xy = f.screenXY.data();
-  const int32_t X[3] = {xy[2 * v[0]], xy[2 * v[1]], xy[2 * v[2]]};
-  const int32_t Y[3] = {xy[2 * v[0] + 1], xy[2 * v[1] + 1], xy[2 * v[2] + 1]};
+  const Corners c = raster::load_corners(f, v);
+  const int32_t* X = c.x;
+  const int32_t* Y = c.y;
 
   // Bounding box of the pixel centres the triangle can cover, clipped to the target.
   // Most triangles of a dense mesh span no centre at all: they end here, first.
@@ -186,32 +147,15 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
   int maxY = std::min(last_centre(std::max({Y[0], Y[1], Y[2]})), t.height - 1);
   if (minX > maxX || minY > maxY) return 0;
 
-  // Twice the signed area, E of edge 0 -> 1 at vertex 2. Zero: a line or a point,
-  // which covers no pixel centre in any consistent rule; draw nothing.
-  int64_t area = (int64_t(X[1]) - X[0]) * (int64_t(Y[2]) - Y[0]) - (int64_t(Y[1]) - Y[0]) * (int64_t(X[2]) - X[0]);
+  const int64_t area = raster::twice_area(c);
   if (area == 0) return 0;
 
-  // Orientation. Culling is the view stage's; what reaches us may wind either way
-  // (a positive area is clockwise as seen on screen, because y points down).
-  // Edge i is the one opposite vertex i. For a negative area run every edge the other
-  // way round (the same as swapping vertices 1 and 2), so the interior is always
-  // E > 0 and E_i(vertex i) = |area|: then b_i = E_i / |area| is vertex i's
-  // barycentric in the order the shader loaded, whichever the winding.
+  // Oriented so that the interior is E > 0 (edges.h).
   const bool positive = area > 0;
-  const int64_t px = int64_t(minX) * kSubpixel + kSubpixel / 2;
-  const int64_t py = int64_t(minY) * kSubpixel + kSubpixel / 2;
   Edge e[3];
-  for (int i = 0; i < 3; ++i) {
-    int a = positive ? (i + 1) % 3 : (i + 2) % 3, b = positive ? (i + 2) % 3 : (i + 1) % 3;
-    e[i] = make_edge(X[a], Y[a], X[b], Y[b], px, py);
-  }
+  raster::make_edges(c, positive, raster::pixel_centre(minX), raster::pixel_centre(minY), e);
   const int64_t size = positive ? area : -area;
-  Box box{minX,
-          maxX,
-          minY,
-          maxY,
-          1.0f / float(size),
-          PlaneDepth<double>(glm::vec3(f.screenZ[v[0]], f.screenZ[v[1]], f.screenZ[v[2]]), double(size))};
+  Box box{minX, maxX, minY, maxY, 1.0f / float(size), raster::plane_depth(f, v, size)};
   shader.triangle(v, id);
 
   // int32 is exact when the vertices span less than 2^14 subpixels (64 pixels) each

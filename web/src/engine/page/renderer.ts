@@ -29,6 +29,7 @@ import type {
   WorkerCall,
 } from '../protocol';
 import type { Options } from '../options';
+import type { PixelStory } from '../pixel-story';
 import { StageWatch } from '../stage-watch';
 import type { GivenModules } from '../student-code';
 
@@ -168,6 +169,10 @@ export class Renderer {
 
   error(): Promise<ErrorFigures | null> {
     return this.call({ method: 'error', args: [] }, false);
+  }
+  /** The story of pixel (x, y) of the frame shown (pixel-story.ts). */
+  inspect(x: number, y: number): Promise<PixelStory> {
+    return this.call({ method: 'inspect', args: [x, y] }, false);
   }
 
   /** Requests sent and not answered yet: their method and when they were sent. */

@@ -126,6 +126,19 @@ export class RenderLoop {
     return this.job((target) => this.measureError(target));
   }
 
+  /** The pixel inspector's frames (inspect-frame.ts): `first` into a buffer the page
+   * does not hold, then the frame drawn again there as it is shown (or, with
+   * `reference`, with every stage on the reference), not presented, then `read` of
+   * what it left. */
+  inspect<T>(first: (target: 0 | 1) => void, read: () => T, reference = false): Promise<T> {
+    return this.job((target) => {
+      first(target);
+      if (reference) this.runFrame(target, true);
+      else this.pictureOrThrow(target, 'inspect');
+      return read();
+    });
+  }
+
   private job<T>(run: (target: 0 | 1) => T): Promise<T> {
     return new Promise((resolve, reject) => {
       this.jobs.push((target) => {

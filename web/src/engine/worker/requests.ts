@@ -13,6 +13,7 @@ import { messageOf, type RenderLoop, type WorkerScope } from './render-loop';
 import type { InitInfo, LoadResult, RestoreState, SetCodeReply, StudentCallReply, ToWorker } from '../protocol';
 import { checkOptions, type Options } from '../options';
 import { givenProblem, type GivenModules } from '../student-code';
+import { tellPixel } from './inspect-frame';
 
 // Canvas 2D paints one colour per triangle, so per-pixel modes (Phong, texture,
 // bump) are lit per vertex for it, as Gouraud, and averaged over each triangle.
@@ -90,6 +91,10 @@ export class Requests {
         (figures) => this.reply(id, figures),
         (error) => this.replyError(id, error),
       );
+      return;
+    }
+    if (message.method === 'inspect') {
+      this.inspect(id, ...message.args);
       return;
     }
     if (message.method === 'studentCall') {
@@ -241,6 +246,28 @@ export class Requests {
     this.takeOver = null;
     this.restoreOptions(state);
     this.loop.start(this.core!, this.path!);
+  }
+
+  // ---- the pixel inspector ----------------------------------------------------
+
+  private inspect(id: number, x: number, y: number): void {
+    const core = this.core!;
+    const { raster } = this.loop.look;
+    try {
+      if (raster !== 'halfspace')
+        throw new Error(
+          `inspect: the frame is drawn by the '${raster}' raster; the inspector tells the half-space raster's story`,
+        );
+      core.checkPixel(x, y);
+    } catch (error) {
+      this.replyError(id, error);
+      return;
+    }
+    const start = performance.now();
+    tellPixel(core, this.loop, x, y).then(
+      (story) => this.reply(id, { ...story, ms: performance.now() - start }),
+      (error) => this.replyError(id, error),
+    );
   }
 
   // ---- student stages ---------------------------------------------------------

@@ -1,0 +1,65 @@
+// Yours beside the reference (worker/inspect-frame.ts tellPixel, story-difference.ts)
+// on the real module and render loop: where a stage runs student code, the story
+// carries the same pixel all on the reference, and the first value that differs, in
+// pipeline order, with the stage that made it.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { tellPixel } from '../../web/src/engine/worker/inspect-frame';
+import { RenderLoop } from '../../web/src/engine/worker/render-loop';
+import { StageSlots } from '../../web/src/engine/worker/stage-slots';
+import { core, init, setup } from './raster-scene';
+
+beforeAll(init);
+
+const MODULES = { stageURL: '', helpersURL: null, givenURLs: {}, shifts: [] };
+
+/** A render loop on the core, with a triangle whose world corners are (20, 20), (40, 20), (20, 40). */
+function scene(): { loop: RenderLoop; slots: StageSlots } {
+  setup({ depth: 'standard' }); // the core's default, which a new loop takes it to have
+  core.loadMesh({
+    positions: new Float32Array([10, 20, 0, 50, 20, 0, 10, 60, 0]),
+    indices: new Uint32Array([0, 1, 2]),
+  });
+  core.setObjectTransform(0, { scale: [0.5, 0.5, 0.5], translate: [10, 10, 0] });
+  core.setWorldTransform(0, { translate: [5, 0, 0] });
+  const slots = new StageSlots();
+  const loop = new RenderLoop({ postMessage: () => {} }, slots);
+  loop.run(false);
+  loop.start(core, 'transfer');
+  return { loop, slots };
+}
+
+describe('yours beside the reference', () => {
+  it('tells the reference frame alone when every stage is the reference', async () => {
+    const { loop } = scene();
+    const story = await tellPixel(core, loop, 26, 39);
+    expect(story.reference).toBeUndefined();
+    expect(story.firstDifference).toBeUndefined();
+  });
+
+  it("names the object stage for a student's object stage one unit off", async () => {
+    const { loop, slots } = scene();
+    const object = (frame: unknown) => {
+      const f = frame as { listPositions: Float32Array; positions: Float32Array };
+      for (let i = 0; i < f.positions.length; i++) f.positions[i] = 0.5 * f.listPositions[i] + [11, 10, 0][i % 3];
+    };
+    slots.set(0, object, MODULES);
+    const story = await tellPixel(core, loop, 26, 39);
+    expect(story.reference!.corners![0].object).toEqual([15, 20, 0]);
+    expect(story.firstDifference).toEqual({
+      path: 'corners.0.object',
+      stage: 'object',
+      yours: [16, 20, 0],
+      reference: [15, 20, 0],
+    });
+  });
+
+  it("names the raster stage for a student's raster stage that draws nothing: the z-buffer differs first", async () => {
+    const { loop, slots } = scene();
+    slots.set(4, () => {}, MODULES);
+    const story = await tellPixel(core, loop, 26, 39);
+    expect(story.depthForm).toBe('standard'); // a student raster stage draws with the standard form, and so does its reference
+    expect(story.interpolation!.zbuffer).toBe(1); // cleared, never written
+    expect(story.reference!.interpolation!.zbuffer).toBe(story.interpolation!.depth);
+    expect(story.firstDifference).toMatchObject({ path: 'interpolation.zbuffer', stage: 'raster', yours: 1 });
+  });
+});
