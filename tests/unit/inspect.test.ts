@@ -243,6 +243,57 @@ describe('the numbers are the frame’s own', () => {
   });
 });
 
+describe('texture lookup', () => {
+  // A texel's channels as the sampler reads them: c * (1 / 255), in float.
+  const unpacked = (rgb: number[]) => rgb.map((c) => Math.fround(c * Math.fround(1 / 255)));
+
+  // A 4 x 4 texture, texel (i, j) coloured (60 i, 60 j, 100), on a quad that fills the
+  // 64 x 64 picture with uv from (0, 0) at the top left to (1, 1): pixel (25, 40) has
+  // its centre at uv (25.5 / 64, 40.5 / 64) = (0.3984, 0.6328).
+  function texturedQuad(filter: 'nearest' | 'bilinear') {
+    setup({ shading: 'textured', cull: false, texture: { filter, wrap: 'clamp' } });
+    const texels = new Uint8Array(4 * 4 * 4);
+    for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++) texels.set([60 * i, 60 * j, 100, 255], 4 * (4 * j + i));
+    core.setTexture(texels, 4, 4);
+    const corners = [
+      [0, 0],
+      [64, 0],
+      [64, 64],
+      [0, 64],
+    ];
+    loadScreenMesh(
+      corners,
+      [0, 1, 2, 0, 2, 3],
+      corners.map(([x, y]) => [x / 64, y / 64]),
+    );
+    core.render();
+    return core.inspect(25, 40).shading!;
+  }
+
+  it('names the texel nearest filtering reads: floor(u w), floor(v h) = (1, 2)', () => {
+    const s = texturedQuad('nearest');
+    expect(s.uv![0]).toBeCloseTo(25.5 / 64, 6);
+    expect(s.uv![1]).toBeCloseTo(40.5 / 64, 6);
+    expect(s.filter).toBe('nearest');
+    expect(s.texels).toEqual([{ texel: [1, 2], weight: 1, rgb: unpacked([60, 120, 100]) }]);
+  });
+
+  it('names the four texels bilinear filtering blends, with their weights', () => {
+    const s = texturedQuad('bilinear');
+    // In texel units the sample sits at (u 4 - 0.5, v 4 - 0.5) = (1.09375, 2.03125).
+    const [fx, fy] = [0.09375, 0.03125];
+    expect(s.texels!.map((t) => t.texel)).toEqual([
+      [1, 2],
+      [2, 2],
+      [1, 3],
+      [2, 3],
+    ]);
+    const weights = [(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy];
+    for (const [k, t] of s.texels!.entries()) expect(t.weight).toBeCloseTo(weights[k], 5);
+    expect(s.texels![3].rgb).toEqual(unpacked([120, 180, 100]));
+  });
+});
+
 describe('refusals', () => {
   it('names a pixel outside the picture, a coordinate that is not a whole number, and a frame not drawn yet', async () => {
     setup();

@@ -285,10 +285,36 @@ uint32_t lit_per_pixel(Json& j, const Frame& f, const Test& t, glm::vec3 b) {
   return raster::pack_rgb(c);
 }
 
-void texture_coordinate(Json& j, const Frame& f, const raster::Corner2& uv, glm::vec3 l) {
+// One texel the lookup reads: where, with what weight, and its colour.
+void texel(Json& j, const Texture& t, int x, int y, double weight) {
+  const glm::vec3 rgb = raster::unpack_rgb(t.texels[size_t(y) * t.width + x]);
+  j.object().key("texel").array().integer(x).integer(y).end();
+  j.key("weight").number(weight).key("rgb").numbers(rgb, 3).end();
+}
+
+// The texture coordinate at weights l and the texels its lookup reads, found by
+// texture_sample.h's own functions: the one that holds it (nearest), or the four
+// around it with the bilinear weights (1 - fx)(1 - fy), fx (1 - fy), (1 - fx) fy, fx fy.
+void texture_lookup(Json& j, const Frame& f, const raster::Corner2& uv, glm::vec3 l) {
   j.key("uv");
-  if (f.texture) j.numbers(uv.at(l), 2);
-  else j.null();
+  if (!f.texture) {
+    j.null();
+    return;
+  }
+  const Texture& t = *f.texture;
+  const glm::vec2 st = uv.at(l);
+  j.numbers(st, 2).key("filter").text(t.filter == Filter::Nearest ? "nearest" : "bilinear").key("texels").array();
+  if (t.filter == Filter::Nearest) {
+    texel(j, t, raster::nearest_index(st.x, t.width, t.wrap), raster::nearest_index(st.y, t.height, t.wrap), 1);
+  } else {
+    const raster::Footprint q = raster::footprint(st.x, st.y, t.width, t.height, t.wrap);
+    const double fx = q.fx, fy = q.fy;
+    texel(j, t, q.x0, q.y0, (1 - fx) * (1 - fy));
+    texel(j, t, q.x1, q.y0, fx * (1 - fy));
+    texel(j, t, q.x0, q.y1, (1 - fx) * fy);
+    texel(j, t, q.x1, q.y1, fx * fy);
+  }
+  j.end();
 }
 
 uint32_t shade(Json& j, const Frame& f, const Test& t, glm::vec3 b) {
@@ -314,7 +340,7 @@ uint32_t shade(Json& j, const Frame& f, const Test& t, glm::vec3 b) {
       raster::TexturedShader s(f);
       s.triangle(t.v, id);
       const glm::vec3 l = s.persp.weights(b);
-      texture_coordinate(j, f, s.uv, l);
+      texture_lookup(j, f, s.uv, l);
       j.key("light").numbers(s.light.at(l), 3);
       return s.shade(b, 0);
     }
@@ -322,7 +348,12 @@ uint32_t shade(Json& j, const Frame& f, const Test& t, glm::vec3 b) {
     default: {
       raster::BumpSurface s(f);
       s.triangle(t.v, id);
-      texture_coordinate(j, f, s.uv, s.persp.weights(b));
+      const glm::vec3 l = s.persp.weights(b);
+      texture_lookup(j, f, s.uv, l);
+      // The height map's slope that tilts the normal (fragment.h, BumpSurface).
+      j.key("slope");
+      if (s.bumpy) j.numbers(raster::height_gradient(f.heightMap, *f.texture, s.uv.at(l)), 2);
+      else j.null();
       return lit_per_pixel<raster::BumpSurface>(j, f, t, b);
     }
   }

@@ -60,6 +60,13 @@ export interface LightStory {
   contribution: Vec;
 }
 
+export interface TexelStory {
+  /** Column and row in the texture. */
+  texel: [number, number];
+  weight: number;
+  rgb: Vec;
+}
+
 export interface ShadingStory {
   mode: string;
   rgb: Vec;
@@ -68,6 +75,11 @@ export interface ShadingStory {
   weights?: Vec;
   color?: Vec;
   uv?: Vec | null;
+  /** The texels the lookup at uv read (textured, bump), with their weights. */
+  filter?: 'nearest' | 'bilinear';
+  texels?: TexelStory[];
+  /** Bump: the height map's slope at uv, in height units per texel (null: no height map). */
+  slope?: Vec | null;
   light?: Vec;
   point?: Vec;
   normal?: Vec;

@@ -164,6 +164,14 @@ function shading(s: ShadingStory | undefined): HTMLElement | null {
     rows.push([`cornerColors[${k}]`, vec(c), '', `shading.cornerColors.${k}`]);
   add('weights', 6);
   add('uv');
+  for (const [k, t] of (s.texels ?? []).entries())
+    rows.push([
+      `${s.filter} texel (${t.texel[0]}, ${t.texel[1]})`,
+      vec(t.rgb),
+      `× ${fixed(t.weight, 4)}`,
+      `shading.texels.${k}`,
+    ]);
+  add('slope');
   add('light');
   add('point');
   add('normal');
