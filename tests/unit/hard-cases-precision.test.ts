@@ -88,7 +88,7 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
     const won: number[] = [];
     for (const nearFirst of [true, false]) {
       won.push(planes(nearFirst));
-      // The far one drawn first is a known finding (below).
+      // The far one drawn first is beyond the standard form (below).
       eachRaster(
         `7 planes 1e-3 apart, ${nearFirst ? 'near' : 'far'} drawn first`,
         'the nearer plane shows wherever both cover (no depth-order mistake)',
@@ -100,7 +100,30 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
     }
     expect(won[0]).toBeGreaterThan(160 * 120 * 0.4);
     expect(won[1]).toBe(won[0]);
+    // The demo's form: reversed depth, whichever plane is drawn first.
+    planes(false);
+    core.set({ depth: 'reversed' });
+    try {
+      eachRaster(
+        '7 planes 1e-3 apart, far drawn first, reversed depth',
+        'the nearer plane shows wherever both cover (no depth-order mistake)',
+        measure,
+        (m) => ({ ...errorFigures(m.error), depthStep: `${reversedStep().toExponential(2)} units` }),
+        (m) => expect(m.error.depthOrder).toBe(0),
+      );
+    } finally {
+      core.set({ depth: 'standard' });
+    }
   });
+
+  /** One float32 step of reversed window depth at distance d, in world units of distance. */
+  function reversedStep(): number {
+    const reversed = (dist: number) => (near * far) / ((far - near) * dist) - near / (far - near);
+    f32[0] = reversed(d);
+    const at = f32[0];
+    bits[0] += 1;
+    return (f32[0] - at) / ((near * far) / ((far - near) * d * d));
+  }
 
   /** The far plane drawn first, in depth `mode`: the pixels where the far one shows in front. */
   function farFirstMistakes(mode: 'standard' | 'reversed'): number {
@@ -118,15 +141,10 @@ describe('7. coplanar triangles, and two planes 1e-3 apart at distance 1,000', (
   // drawn first keeps every pixel whichever is nearer. Reversed depth, n f / ((f - n) d)
   // - n / (f - n), is near 0 there, where floats are dense.
   it('two planes 1e-3 apart, the far one drawn first: standard depth shows the far one, reversed depth the near one', () => {
-    const reversed = (dist: number) => (near * far) / ((far - near) * dist) - near / (far - near);
-    f32[0] = reversed(d);
-    const at = f32[0];
-    bits[0] += 1;
-    const reversedStep = (f32[0] - at) / ((near * far) / ((far - near) * d * d));
     console.log(
-      `reversed float32 depth at distance ${d}: z_w = ${reversed(d).toExponential(4)}, one step = ${reversedStep.toExponential(2)} world units (standard: ${(step / slope).toFixed(2)})`,
+      `reversed float32 depth at distance ${d}: one step = ${reversedStep().toExponential(2)} world units (standard: ${(step / slope).toFixed(2)})`,
     );
-    expect(reversedStep).toBeLessThan(1e-3);
+    expect(reversedStep()).toBeLessThan(1e-3);
     expect(farFirstMistakes('standard')).toBeGreaterThan(160 * 120 * 0.4);
     expect(farFirstMistakes('reversed')).toBe(0);
   });
