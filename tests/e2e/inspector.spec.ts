@@ -3,7 +3,7 @@
 // picture, window.easel.inspect() tells the same story of the same pixel, the arrow
 // keys move to the next pixel, Esc leaves, and the frame shown never changes.
 import type { Page } from '@playwright/test';
-import { expect, openEasel, test } from './fixtures';
+import { expect, openEasel, openLabs, test } from './fixtures';
 
 test.use({ viewport: { width: 1280, height: 720 } });
 
@@ -120,5 +120,44 @@ test('yours beside the reference: a student world stage a little off is named as
 
   const story = await page.evaluate(() => window.easel.inspect(0, 0).catch(() => null));
   expect(story?.reference).toBeTruthy();
+  expect(pageErrors).toEqual([]);
+});
+
+test("in a lab: the button freezes the lab's picture, a click on it names the winner, as easelLabs.page.inspect does", async ({
+  page,
+  staticURL,
+  pageErrors,
+}) => {
+  await openLabs(page, `${staticURL}/labs.html#/10-phong-shading`);
+  await page.waitForFunction(() => window.easelLabs.page !== null);
+  await page.click('.inspect-button');
+  const inspector = page.locator('.inspector');
+  await expect(inspector).toBeVisible();
+  // The panel lies over the text's column, never over the picture.
+  const panel = (await inspector.boundingBox())!;
+  const box = (await page.locator('#view').boundingBox())!;
+  expect(panel.x + panel.width).toBeLessThanOrEqual(box.x);
+  expect(await inspector.evaluate((e) => e.scrollWidth <= e.clientWidth)).toBe(true);
+
+  // The left torus, left of its hole.
+  const at = { x: box.x + 0.16 * box.width, y: box.y + 0.5 * box.height };
+  await page.mouse.click(at.x, at.y);
+  const winner = page.locator('.inspector .winner');
+  await expect(winner).toContainText('winner: draw');
+  const pixel = await page.evaluate(({ x, y }) => {
+    const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
+    const r = canvas.getBoundingClientRect();
+    return {
+      x: Math.floor(((x - r.left) * canvas.width) / r.width),
+      y: Math.floor(((y - r.top) * canvas.height) / r.height),
+    };
+  }, at);
+  const story = await page.evaluate(({ x, y }) => window.easelLabs.page!.inspect(x, y), pixel);
+  const w = story.coverage.winner!;
+  await expect(winner).toHaveText(`winner: draw ${w.draw} · triangle ${w.triangle} · object ${w.object}`);
+  expect(story.shading!.mode).toBe('phong');
+  expect(story.shading!.rgb).toEqual(story.pixel);
+  await page.keyboard.press('Escape');
+  await expect(inspector).toBeHidden();
   expect(pageErrors).toEqual([]);
 });

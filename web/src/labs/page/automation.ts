@@ -4,6 +4,7 @@
 // its pictures as PNG files (data URLs), and the score.
 import type { CheckResult, Picture } from '../lab-check';
 import type { CameraOptions } from '../../engine/options';
+import type { PixelStory } from '../../engine/pixel-story';
 import type { StageResult } from '../../engine/stage-host';
 import { BUILT } from '../catalog';
 import type { LabChecker } from '../checker';
@@ -33,6 +34,8 @@ export interface LabPageControls {
   check(): Promise<CheckResult[]>;
   /** The camera the picture is drawn from, as the drag last left it. */
   camera(): CameraOptions;
+  /** The story of pixel (x, y) of the picture shown (the pixel inspector, as window.easel.inspect). */
+  inspect(x: number, y: number): Promise<PixelStory>;
 }
 
 export interface EaselLabs {

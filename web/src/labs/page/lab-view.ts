@@ -17,6 +17,7 @@ import type { PanelHandle } from '../../panel/panel';
 import { h } from '../../ui/dom';
 import { OrbitControls } from '../../ui/orbit-controls';
 import { FrameBar } from '../../ui/frame-bar';
+import { Inspector } from '../../ui/inspector';
 import type { BuiltLab } from '../catalog';
 import type { LabChecker } from '../checker';
 import { loadProgress, progressOf, saveProgress } from '../progress';
@@ -70,7 +71,17 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   const say = (text: string): void => {
     if (note) note.textContent = text;
   };
-  const picture = h('div', { class: 'lab-picture' }, frameBar.element, h('div', { class: 'frame' }, canvas), note);
+  const frame = h('div', { class: 'frame' }, canvas);
+  // The pixel inspector, as in the demo: I or the button freezes the picture, a click tells a pixel's story.
+  const inspector = new Inspector(canvas, frame, {
+    renderer,
+    orbit,
+    continuous: () => renderer.continuous,
+    setContinuous: (on) => renderer.run(on),
+  });
+  presenter.onPresent(() => inspector.shown());
+  const keys = h('div', { class: 'lab-picture-keys' }, inspector.button);
+  const picture = h('div', { class: 'lab-picture' }, frameBar.element, frame, keys, note);
   if (lab.drag) turnByStudent(orbit, renderer, lab.drag, say);
   const host = studentHost(renderer, presenter);
   const shapes = lab.shapes
@@ -102,6 +113,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
       h('section', { class: 'lab-work' }, picture, checks.element),
       codeSlot,
     ),
+    inspector.panel,
   );
 
   let panel: PanelHandle | null = null;
@@ -148,6 +160,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     setCode: (stage, source) => panel!.setCode(stage as (typeof lab.stages)[number], source),
     check: runChecks,
     camera: () => orbit.camera(),
+    inspect: (x, y) => renderer.inspect(x, y),
   };
 }
 
