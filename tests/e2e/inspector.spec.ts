@@ -17,6 +17,18 @@ async function shownHash(page: Page): Promise<number> {
   });
 }
 
+/** The picture's pixel under the page point `at`. */
+function pixelUnder(page: Page, at: { x: number; y: number }): Promise<{ x: number; y: number }> {
+  return page.evaluate(({ x, y }) => {
+    const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
+    const r = canvas.getBoundingClientRect();
+    return {
+      x: Math.floor(((x - r.left) * canvas.width) / r.width),
+      y: Math.floor(((y - r.top) * canvas.height) / r.height),
+    };
+  }, at);
+}
+
 test('inspect mode: a click on the bunny names the winner, as easel.inspect does', async ({ page, pageErrors }) => {
   await openEasel(page); // the bunny, in Gouraud shading
   await page.evaluate(() => window.easel.set({ shading: 'gouraud' }));
@@ -32,14 +44,7 @@ test('inspect mode: a click on the bunny names the winner, as easel.inspect does
   await page.mouse.click(at.x, at.y);
   const winner = page.locator('.inspector .winner');
   await expect(winner).toContainText('winner: draw');
-  const pixel = await page.evaluate(({ x, y }) => {
-    const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
-    const r = canvas.getBoundingClientRect();
-    return {
-      x: Math.floor(((x - r.left) * canvas.width) / r.width),
-      y: Math.floor(((y - r.top) * canvas.height) / r.height),
-    };
-  }, at);
+  const pixel = await pixelUnder(page, at);
   await expect(page.locator('.inspector .pixel-line')).toContainText(`pixel (${pixel.x}, ${pixel.y})`);
   const story = await page.evaluate(({ x, y }) => window.easel.inspect(x, y), pixel);
   const w = story.coverage.winner!;
@@ -144,14 +149,7 @@ test("in a lab: the button freezes the lab's picture, a click on it names the wi
   await page.mouse.click(at.x, at.y);
   const winner = page.locator('.inspector .winner');
   await expect(winner).toContainText('winner: draw');
-  const pixel = await page.evaluate(({ x, y }) => {
-    const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
-    const r = canvas.getBoundingClientRect();
-    return {
-      x: Math.floor(((x - r.left) * canvas.width) / r.width),
-      y: Math.floor(((y - r.top) * canvas.height) / r.height),
-    };
-  }, at);
+  const pixel = await pixelUnder(page, at);
   const story = await page.evaluate(({ x, y }) => window.easelLabs.page!.inspect(x, y), pixel);
   const w = story.coverage.winner!;
   await expect(winner).toHaveText(`winner: draw ${w.draw} · triangle ${w.triangle} · object ${w.object}`);
