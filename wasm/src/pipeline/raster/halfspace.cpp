@@ -36,34 +36,41 @@ struct Box {
   PlaneDepth<double> depth;  // window depth from E1 and E2 (interpolate.h: why double)
 };
 
-// The pixel loop: every centre of the box, tested against the three edges.
+// One row's centres from x to box.maxX, one at a time, tested against the three
+// edges; w0, w1, w2 hold E (plus the fill-rule bias) at x, and `inside` says whether
+// the row's span has begun to the left of x.
 template <class Int, class S>
-uint64_t fill(const Framebuffer& t, S& shader, const Edge* e, const Box& box) {
+uint64_t fill_span(const Framebuffer& t, S& shader, const Edge* e, const Box& box, int row, int x, Int w0, Int w1,
+                   Int w2, bool inside) {
   const Int sx0 = Int(e[0].stepX), sx1 = Int(e[1].stepX), sx2 = Int(e[2].stepX);
-  const Int sy0 = Int(e[0].stepY), sy1 = Int(e[1].stepY), sy2 = Int(e[2].stepY);
   const Int bias0 = Int(e[0].bias), bias1 = Int(e[1].bias), bias2 = Int(e[2].bias);
   uint64_t written = 0;
-  Int r0 = Int(e[0].w), r1 = Int(e[1].w), r2 = Int(e[2].w);  // E at the row's first centre
-  for (int y = box.minY; y <= box.maxY; ++y, r0 += sy0, r1 += sy1, r2 += sy2) {
-    // Incremental stepping: E is affine, so moving one pixel adds a constant. Exact
-    // in integers, so the thousandth step is as right as the first.
-    Int w0 = r0, w1 = r1, w2 = r2;
-    const int row = y * t.width;
-    bool inside = false;
-    for (int x = box.minX; x <= box.maxX; ++x, w0 += sx0, w1 += sx1, w2 += sx2) {
-      if ((w0 | w1 | w2) >= 0) {  // no sign bit set: inside all three edges
-        inside = true;
-        // Barycentrics in float: E (exact, at most 2^47) rounds to 24 significant
-        // bits, a relative error of 6e-8, far below what a colour shows. Depth is
-        // worked out from E in double, so that coplanar triangles tie exactly.
-        const Int e1 = w1 - bias1, e2 = w2 - bias2;
-        glm::vec3 b = glm::vec3(float(w0 - bias0), float(e1), float(e2)) * box.invArea;
-        written += write_fragment(t, shader, row + x, box.depth.at(double(e1), double(e2)), b);
-      } else if (inside) {
-        break;  // a triangle is convex: once a row's span has ended, it has ended
-      }
+  for (; x <= box.maxX; ++x, w0 += sx0, w1 += sx1, w2 += sx2) {
+    if ((w0 | w1 | w2) >= 0) {  // no sign bit set: inside all three edges
+      inside = true;
+      // Barycentrics in float: E (exact, at most 2^47) rounds to 24 significant
+      // bits, a relative error of 6e-8, far below what a colour shows. Depth is
+      // worked out from E in double, so that coplanar triangles tie exactly.
+      const Int e1 = w1 - bias1, e2 = w2 - bias2;
+      glm::vec3 b = glm::vec3(float(w0 - bias0), float(e1), float(e2)) * box.invArea;
+      written += write_fragment(t, shader, row + x, box.depth.at(double(e1), double(e2)), b);
+    } else if (inside) {
+      break;  // a triangle is convex: once a row's span has ended, it has ended
     }
   }
+  return written;
+}
+
+// The pixel loop: every centre of the box, row by row.
+template <class Int, class S>
+uint64_t fill(const Framebuffer& t, S& shader, const Edge* e, const Box& box) {
+  const Int sy0 = Int(e[0].stepY), sy1 = Int(e[1].stepY), sy2 = Int(e[2].stepY);
+  uint64_t written = 0;
+  Int r0 = Int(e[0].w), r1 = Int(e[1].w), r2 = Int(e[2].w);  // E at the row's first centre
+  // Incremental stepping: E is affine, so moving one pixel adds a constant. Exact in
+  // integers, so the thousandth step is as right as the first.
+  for (int y = box.minY; y <= box.maxY; ++y, r0 += sy0, r1 += sy1, r2 += sy2)
+    written += fill_span<Int>(t, shader, e, box, y * t.width, box.minX, r0, r1, r2, false);
   return written;
 }
 
@@ -113,20 +120,8 @@ __attribute__((noinline)) uint64_t fill4(const Framebuffer& target, S& shader, c
       }
       for (int i = 0; i < 3; ++i) w[i] += sx[i] * 4;
     }
-    if (x + 3 > box.maxX) {  // the row's last centres, one at a time
-      int32_t w0 = w[0][0], w1 = w[1][0], w2 = w[2][0];
-      const int32_t b0 = e[0].bias, b1 = e[1].bias, b2 = e[2].bias;
-      for (; x <= box.maxX; ++x, w0 += sx[0][0], w1 += sx[1][0], w2 += sx[2][0]) {
-        if ((w0 | w1 | w2) >= 0) {
-          inside = true;
-          const int32_t e1 = w1 - b1, e2 = w2 - b2;
-          glm::vec3 b = glm::vec3(float(w0 - b0), float(e1), float(e2)) * box.invArea;
-          written += write_fragment(t, shader, row + x, box.depth.at(double(e1), double(e2)), b);
-        } else if (inside) {
-          break;
-        }
-      }
-    }
+    if (x + 3 > box.maxX)  // the row's last centres, one at a time
+      written += fill_span<int32_t>(t, shader, e, box, row, x, w[0][0], w[1][0], w[2][0], inside);
     for (int i = 0; i < 3; ++i) r[i] += int32_t(e[i].stepY);
   }
   return written;
