@@ -44,16 +44,21 @@ build/mt/%.o: src/%.cpp Makefile | $(INC)/glm
 # -g doubles the build for nothing the check uses.
 build/native/%.o: src/%.cpp Makefile | $(INC)/glm
 	@mkdir -p $(dir $@)
-	$(CXX) $(CXXFLAGS_COMMON) -O1 -g1 -fsanitize=address,undefined -MMD -MP -c $< -o $@
+	$(CXX) $(CXXFLAGS_COMMON) -O1 -g1 -pthread -fsanitize=address,undefined -MMD -MP -c $< -o $@
 
 $(OUT)/easel.mjs: $(OBJ_ST)
 	@mkdir -p $(OUT)
 	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) $(LDFLAGS_WEB) $^ -o $@
 
-# Shared memory lets the page read finished frames in place (see docs/design.md, Threads).
+# Shared memory lets the page read finished frames in place, and the raster stage
+# draw on every core (see docs/design.md, Threads). The pool of workers starts with
+# the module, one for each core but the render thread's, so that a frame never waits
+# for a worker to load; available_threads() (core/threads.cpp) counts the same cores.
+# At least one: with none, 3.1.6's start waits for a worker that never comes.
+POOL := Math.max(1,Math.min(navigator.hardwareConcurrency,8)-1)
 $(OUT)/easel-mt.mjs: $(OBJ_MT)
 	@mkdir -p $(OUT)
-	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -pthread -sPTHREAD_POOL_SIZE=0 $(LDFLAGS_WEB) $^ -o $@
+	$(EMCXX) $(CXXFLAGS_COMMON) $(EMFLAGS) -pthread -sPTHREAD_POOL_SIZE='$(POOL)' $(LDFLAGS_WEB) $^ -o $@
 
 native: build/native/libeasel.a
 build/native/libeasel.a: $(OBJ_NV)
@@ -63,7 +68,7 @@ build/native/libeasel.a: $(OBJ_NV)
 # (tools/check.cpp), linked with the sanitized library; any sanitizer report fails it.
 check: build/native/check
 build/native/check: tools/check.cpp build/native/libeasel.a Makefile
-	$(CXX) $(CXXFLAGS_COMMON) -O1 -g1 -fsanitize=address,undefined -fno-sanitize-recover=all $< build/native/libeasel.a -o $@
+	$(CXX) $(CXXFLAGS_COMMON) -O1 -g1 -pthread -fsanitize=address,undefined -fno-sanitize-recover=all $< build/native/libeasel.a -o $@
 .PHONY: check
 
 # make fuzz: the libFuzzer targets, one per fuzz/*.cpp, into build/fuzz/ (run them

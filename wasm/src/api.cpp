@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/threads.h"
 #include "pipeline/contract.h"
 #include "pipeline/pipeline.h"
 #include "scene/loaders.h"
@@ -272,6 +273,18 @@ EXPORT int easel_set_depth(int mode) {
 }
 EXPORT int easel_set_cull(int on) { return set_enum("set_cull", on, 2, g_pipeline.options.cull); }
 
+EXPORT int easel_available_threads() { return available_threads(); }
+EXPORT int easel_set_threads(int threads) {
+  if (!between_frames("set_threads")) return -1;
+  const int most = available_threads();
+  if (threads < 1 || threads > most)
+    return fail("threads: " + std::to_string(threads) + " is outside 1.." + std::to_string(most) +
+                (most == 1 ? " (this module has no threads: the page is not cross-origin isolated)"
+                           : " (the threads this module started with)"));
+  g_pipeline.options.threads = threads;
+  return 0;
+}
+
 EXPORT int easel_set_background(uint32_t rgba) {
   if (!between_frames("set_background")) return -1;
   g_pipeline.options.background = rgba;
@@ -446,6 +459,7 @@ EXPORT double easel_stat_pixels_written() { return g_pipeline.stats().pixelsWrit
 EXPORT uint32_t easel_stat_allocations() { return g_pipeline.stats().allocations; }
 EXPORT uint32_t easel_stat_streams() { return g_pipeline.stats().streams; }
 EXPORT double easel_stat_stream_bytes() { return g_pipeline.stats().streamBytes; }
+EXPORT int easel_stat_threads() { return g_pipeline.stats().threads; }
 EXPORT double easel_frame_clear_ms() { return g_pipeline.clearMs(); }
 EXPORT double easel_heap_bytes() {
 #ifdef __EMSCRIPTEN__

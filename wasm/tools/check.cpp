@@ -228,6 +228,45 @@ int set_camera(const CameraCase& c, const Place& s) {
 
 // ---- Drawing and checking one configuration ------------------------------------
 
+// A frame drawn on one thread, kept to compare the same frame drawn on several with.
+struct KeptFrame {
+  std::vector<uint32_t> color;
+  std::vector<float> depth;
+  double pixelsWritten = 0;
+} g_kept;
+
+void keep_frame(int target) {
+  const size_t pixels = size_t(easel_width()) * easel_height();
+  const uint32_t* color = easel_color_buffer(target);
+  const float* depth = easel_depth_buffer();
+  g_kept.color.assign(color, color + pixels);
+  if (depth) g_kept.depth.assign(depth, depth + pixels);
+  else g_kept.depth.clear();
+  g_kept.pixelsWritten = easel_stat_pixels_written();
+}
+
+// Bands of rows on threads draw the one-thread picture to the bit: colour, depth and
+// the count of fragments written. Lines are drawn on one thread.
+void same_as_kept(const std::string& what, int target, int threads) {
+  const size_t pixels = g_kept.color.size();
+  const uint32_t* color = easel_color_buffer(target);
+  const float* depth = easel_depth_buffer();
+  size_t differ = 0, first = 0;
+  for (size_t p = 0; p < pixels; ++p) {
+    const bool same =
+        color[p] == g_kept.color[p] && (!depth || std::memcmp(&depth[p], &g_kept.depth[p], sizeof(float)) == 0);
+    if (!same && differ++ == 0) first = p;
+  }
+  const int W = easel_width();
+  CHECK(differ == 0, what,
+        std::to_string(differ) + " pixels differ from the frame on one thread, the first at (" +
+            std::to_string(first % W) + ", " + std::to_string(first / W) + ")");
+  CHECK(easel_stat_threads() == threads, what, "drew on " + std::to_string(easel_stat_threads()) + " threads");
+  CHECK(easel_stat_pixels_written() == g_kept.pixelsWritten, what,
+        std::to_string(easel_stat_pixels_written()) + " fragments written, against " +
+            std::to_string(g_kept.pixelsWritten) + " on one thread");
+}
+
 // |x|, |y| below this many subpixels: the guard band (2^14 pixels, 24.8 fixed
 // point) the raster stage relies on, plus one pixel of rounding.
 constexpr int64_t kGuardSubpixels = (int64_t(1) << 14) * 256 + 256;
@@ -321,10 +360,16 @@ void report_streams(const std::string& what, const StreamFindings& r) {
 // buffer), and stage by stage again, which must allocate nothing. The two ways may
 // clip differently far from the origin (one pass rounds less), so the frame that
 // must not allocate repeats the first.
-void draw(const std::string& what) {
-  for (int way = 0; way < 3; ++way) {
-    static const char* kWay[] = {"stages(0)", "render(1)", "stages(0) again"};
-    const std::string at = what + " [" + kWay[way] + "]";
+void draw(const std::string& what, bool lines) {
+  const int most = easel_available_threads();          // natively, every count up to the most there can be
+  const int threads = 2 + int(g_frames % (most - 1));  // 2 to `most` bands of rows, in turn
+  for (int way = 0; way < 4; ++way) {
+    static const char* kWay[] = {"stages(0)", "render(1)", "stages(0) again", "stages(1) on threads"};
+    const std::string at = what + " [" + kWay[way] + (way == 3 ? " " + std::to_string(threads) : "") + "]";
+    if (way == 3) {
+      keep_frame(0);
+      easel_set_threads(threads);
+    }
     g_drawing = at;  // before the frame begins: this may allocate
     ++g_frames;
     if (way == 1) {
@@ -333,7 +378,8 @@ void draw(const std::string& what) {
       if (rc) continue;
       check_frame(at, 1);
     } else {
-      int rc = easel_frame_begin(0);
+      const int target = way == 3 ? 1 : 0;
+      int rc = easel_frame_begin(target);
       CHECK(rc == 0, at, "frame_begin returned " + std::to_string(rc) + ": " + error_text());
       if (rc) continue;
       // Each reference stage's output must pass the contract check that the page
@@ -355,12 +401,14 @@ void draw(const std::string& what) {
             "the contract check after the reference stage " + std::to_string(refusedStage) + " failed: " + contract);
       CHECK(rc == 0, at, "frame_end returned " + std::to_string(rc) + ": " + error_text());
       report_streams(at, streams);
-      check_frame(at, 0);
+      check_frame(at, target);
       // (A refusal builds its message on the heap: then the count says nothing.)
       if (way == 2 && failedStage < 0 && refusedStage < 0)
         CHECK(allocations == 0, at, "a repeated identical frame made " + std::to_string(allocations) + " allocations");
+      if (way == 3) same_as_kept(at, 1, lines ? 1 : std::min(threads, easel_height()));
     }
   }
+  easel_set_threads(1);
 }
 
 bool apply(const Switches& s) {
@@ -389,7 +437,7 @@ void draw_all(const std::string& scene, const Place& where, int width, int heigh
       CHECK(false, base + " " + text(s), "setting the switches failed: " + error_text());
       continue;
     }
-    draw(base + " " + text(s));
+    draw(base + " " + text(s), s.shading == 0);
   }
 }
 
@@ -957,7 +1005,7 @@ void bad_input() {
   CHECK(easel_set_size(31, 17) == 0 && easel_set_shading(3) == 0 &&
             easel_set_camera(eye, target, up, 45, 0, 0, 0, 0) == 0,
         "bad input: recovery", error_text());
-  draw("bad input: recovery frame");
+  draw("bad input: recovery frame", false);
 
   // Last, as a crash here ends the run: null data with a count.
   g_drawing = "bad input: easel_set_lights(nullptr, 1)";

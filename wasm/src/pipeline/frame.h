@@ -88,6 +88,7 @@ struct Frame {
   // Frame statistics.
   uint32_t trianglesIn = 0, trianglesDrawn = 0;
   uint64_t pixelsWritten = 0;
+  int threads = 1;  // how many the raster stage drew on
 
   uint32_t vertexCount() const { return uint32_t(position.size() / 3); }
 };

@@ -78,6 +78,7 @@ void Pipeline::prepare(uint32_t streams) {
   frame_.trianglesIn = list_.triangleCount();
   frame_.trianglesDrawn = 0;
   frame_.pixelsWritten = 0;
+  frame_.threads = 1;
 }
 
 void Pipeline::beginFrame(int target) {
@@ -153,6 +154,7 @@ void Pipeline::endFrame() {
   stats_.pixelsWritten = double(frame_.pixelsWritten);
   stats_.streams = frame_.streams;
   stats_.streamBytes = double(streamBytes());
+  stats_.threads = frame_.threads;
   stats_.allocations = uint32_t(allocation_count() - allocationsAtBegin_);
 }
 

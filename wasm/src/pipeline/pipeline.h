@@ -15,6 +15,7 @@ struct FrameStats {
   uint32_t allocations = 0;  // heap allocations during the last frame
   uint32_t streams = 0;      // StreamBit set that existed in the last frame
   double streamBytes = 0;    // what the list, the frame's streams and the framebuffers hold
+  int threads = 1;           // how many the raster stage drew on
 };
 
 class Pipeline {

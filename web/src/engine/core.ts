@@ -55,6 +55,8 @@ export interface Stats {
   /** Bytes the list, the frame's streams and the framebuffers hold (their capacity). */
   streamBytes: number;
   streams: string[];
+  /** How many threads the raster stage drew on. */
+  threads: number;
 }
 
 export interface SceneTexture {
@@ -94,6 +96,7 @@ export class EaselCore {
     heapBytes: 0,
     streamBytes: 0,
     streams: [],
+    threads: 1,
   };
   private streamBits = 0;
   private readonly sceneTexture: SceneTexture = { width: 0, height: 0, filter: 'nearest', wrap: 'repeat' };
@@ -121,6 +124,12 @@ export class EaselCore {
 
   get height(): number {
     return this.module._easel_height();
+  }
+
+  /** The most threads the raster stage can draw on: the cores, in the shared-memory
+   * module (at most 8); 1 in the other. */
+  get availableThreads(): number {
+    return this.module._easel_available_threads();
   }
 
   get raster(): string {
@@ -241,6 +250,7 @@ export class EaselCore {
     if (o.zbuffer !== undefined) this.check(m._easel_set_zbuffer(o.zbuffer ? 1 : 0));
     if (o.depth !== undefined) this.check(m._easel_set_depth(DEPTH_MODES.indexOf(o.depth)));
     if (o.cull !== undefined) this.check(m._easel_set_cull(o.cull ? 1 : 0));
+    if (o.threads !== undefined) this.check(m._easel_set_threads(o.threads));
     if (o.debug !== undefined) {
       this.check(m._easel_set_debug(DEBUG_VIEWS.indexOf(o.debug)));
       this.debugName = o.debug;
@@ -433,6 +443,7 @@ export class EaselCore {
     s.allocationsLastFrame = m._easel_stat_allocations();
     s.heapBytes = m._easel_heap_bytes();
     s.streamBytes = m._easel_stat_stream_bytes();
+    s.threads = m._easel_stat_threads();
     return s;
   }
 

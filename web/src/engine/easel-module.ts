@@ -52,6 +52,8 @@ export interface EaselModule {
   _easel_set_debug(d: number): number;
   _easel_set_zbuffer(on: number): number;
   _easel_set_depth(mode: number): number;
+  _easel_set_threads(threads: number): number;
+  _easel_available_threads(): number;
   _easel_set_cull(on: number): number;
   _easel_set_background(rgba: number): number;
   _easel_set_camera(
@@ -90,6 +92,7 @@ export interface EaselModule {
   _easel_stat_allocations(): number;
   _easel_stat_streams(): number;
   _easel_stat_stream_bytes(): number;
+  _easel_stat_threads(): number;
   _easel_heap_bytes(): number;
   _easel_frame_clear_ms(): number;
 

@@ -50,6 +50,7 @@ export const OPTION_KEYS = [
   'background',
   'material',
   'lights',
+  'threads',
 ] as const;
 export const CAMERA_KEYS = ['eye', 'target', 'up', 'fovY', 'near', 'far', 'projection', 'orthoHeight'] as const;
 export const TEXTURE_KEYS = ['filter', 'wrap'] as const;
@@ -102,6 +103,10 @@ export interface Options {
   material?: Material;
   /** World-space lights (at most 4); they replace the current ones. */
   lights?: Light[];
+  /** The threads the raster stage draws on, from 1 to what the page can have (its
+   * cores where it is cross-origin isolated, else 1). A frame on several is the
+   * frame on one, to the bit. */
+  threads?: number;
 }
 
 /** The position of `value` in `names`; throws naming both when it is not there. */
@@ -138,6 +143,9 @@ export function checkOptions(o: Options): void {
   for (const key of ['zbuffer', 'cull'] as const) {
     if (o[key] !== undefined && typeof o[key] !== 'boolean') fail(key, o[key], 'true or false');
   }
+  // The most there can be is the core's to say (easel_set_threads).
+  if (o.threads !== undefined && !(Number.isInteger(o.threads) && o.threads >= 1))
+    fail('threads', o.threads, 'a whole number from 1');
   if (o.camera !== undefined) {
     const c = o.camera;
     record('camera', c, CAMERA_KEYS, 'the camera options are');

@@ -33,6 +33,8 @@ export interface InitInfo {
   shapes: Record<string, number>;
   /** The file models in models/index.json. */
   models: ModelEntry[];
+  /** The most threads the raster stage can draw on (EaselCore.availableThreads). */
+  threads: number;
 }
 
 /** A finished frame, as the worker posts it. */

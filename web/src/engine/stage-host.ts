@@ -17,7 +17,14 @@ export type HostEvent =
   // was stopped and started again, and every stage is on the reference.
   | { type: 'runaway'; stage: StageName; ms: number }
   // Milliseconds per stage of the latest frame, and which stages ran student code.
-  | { type: 'profile'; stages: Record<string, number>; student: StageName[]; onePass: boolean; fps: number };
+  | {
+      type: 'profile';
+      stages: Record<string, number>;
+      student: StageName[];
+      onePass: boolean;
+      fps: number;
+      threads: number; // the raster stage's
+    };
 
 export interface ComparePictures {
   width: number;

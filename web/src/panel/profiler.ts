@@ -47,6 +47,7 @@ export class StageProfiler {
   private student: StageName[] = [];
   private onePass = false;
   private fps = 0;
+  private threads = 1;
   private dirty = false;
   private readonly timer: ReturnType<typeof setInterval>;
 
@@ -77,6 +78,7 @@ export class StageProfiler {
     this.student = event.student;
     this.onePass = event.onePass;
     this.fps = event.fps;
+    this.threads = event.threads;
     this.dirty = true;
   }
 
@@ -122,7 +124,8 @@ export class StageProfiler {
     const scale = Math.max(...names.map((n) => Math.max(this.avg.get(n) ?? 0, this.reference?.[n] ?? 0)), 1e-6);
     if (this.avg.size) {
       const student = this.student.length ? ` · your code in ${this.student.join(', ')}` : ' · all reference';
-      this.headline.textContent = ` ${this.fps.toFixed(this.fps < 10 ? 1 : 0)} fps · ${total.toFixed(2)} ms a frame${student}`;
+      const threads = this.threads > 1 ? ` · raster on ${this.threads} threads` : '';
+      this.headline.textContent = ` ${this.fps.toFixed(this.fps < 10 ? 1 : 0)} fps · ${total.toFixed(2)} ms a frame${threads}${student}`;
     }
     for (const name of names) {
       const row = this.row(name);

@@ -41,6 +41,9 @@ export interface Easel {
   load(name: string, options?: { tessellation?: number }): Promise<LoadResult>;
   loadMesh(mesh: MeshInput): Promise<LoadResult>;
   set(options: Options): void;
+  /** The most threads set({ threads }) takes: the cores where the page is
+   * cross-origin isolated (at most 8), else 1. */
+  availableThreads(): number;
   variants(stage: string): string[];
   bench(frames: number): Promise<BenchResult>;
   pixels(): Promise<{ width: number; height: number; rgba: Uint8ClampedArray }>;
@@ -76,6 +79,7 @@ const EMPTY_STATS: Stats = {
   heapBytes: 0,
   streamBytes: 0,
   streams: [],
+  threads: 1,
 };
 
 /** Installs window.easel at once; its calls wait for `started` to settle. */
@@ -134,14 +138,19 @@ export function installAutomation(started: Promise<{ demo: Demo; info: InitInfo 
     },
 
     set(options) {
-      const { demo } = need();
+      const { demo, info } = need();
       try {
         checkOptions(options);
         checkSize(options);
+        checkThreads(options, info.threads);
       } catch (error) {
         throw new Error(`set: ${(error as Error).message}`);
       }
       void demo.set(options).catch(() => {});
+    },
+
+    availableThreads() {
+      return need().info.threads;
     },
 
     variants(stage) {
@@ -328,4 +337,12 @@ function quantile(values: Float64Array, count: number, q: number): number {
   if (!count) return 0;
   const sorted = values.slice(0, count).sort();
   return sorted[Math.min(count - 1, Math.floor(q * count))];
+}
+
+/** Throws when options.threads is more than the page can draw on, saying how many it can. */
+function checkThreads(options: Options, most: number): void {
+  const n = options.threads;
+  if (n === undefined || n <= most) return;
+  const why = most === 1 ? 'the page is not cross-origin isolated, so it draws on one' : `the page can draw on ${most}`;
+  throw new Error(`threads: ${n} is more than ${most} (${why})`);
 }

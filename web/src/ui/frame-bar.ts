@@ -1,6 +1,6 @@
 // The frame-rate bar above the picture: frames per second, the render thread's
-// time per frame and the triangles in and drawn (the code panel's profile has the
-// time per stage). It sits above the picture, never over it. Samples go into fixed
+// time per frame, the triangles in and drawn and the raster stage's threads (the
+// code panel's profile has the time per stage). It sits above the picture, never over it. Samples go into fixed
 // rings; the text is rewritten four times a second, averaging the frames
 // presented in the last second.
 import type { FrameMessage } from '../engine/protocol';
@@ -61,7 +61,8 @@ export class FrameBar {
     this.frame.textContent = `${mean(this.frameMs, this.count, n).toFixed(2)} ms / frame`;
     const stats = this.last?.stats;
     if (stats) {
-      this.triangles.textContent = `${formatCount(stats.trianglesIn)} triangles in · ${formatCount(stats.trianglesDrawn)} drawn`;
+      const threads = stats.threads > 1 ? ` · ${stats.threads} threads` : '';
+      this.triangles.textContent = `${formatCount(stats.trianglesIn)} triangles in · ${formatCount(stats.trianglesDrawn)} drawn${threads}`;
     }
   }
 }

@@ -47,7 +47,7 @@ inline EdgeDda edge_at(glm::vec2 a, glm::vec2 b, int row) {
 inline int first_centre(float c) { return int(std::ceil(c - 0.5f)); }
 
 template <class S>
-uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id) {
+uint64_t draw_triangle(const Frame& f, raster::Band band, S& shader, const uint32_t* v, uint32_t id) {
   const Framebuffer& t = f.target;
   const int32_t* xy = f.screenXY.data();
   glm::vec2 p[3];
@@ -82,7 +82,7 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
   const int rowTop = std::max(first_centre(a.y), 0);
   const int rowMid = std::min(std::max(first_centre(m.y), rowTop), t.height);
   const int rowEnd = std::min(first_centre(c.y), t.height);
-  if (rowTop >= rowEnd) return 0;
+  if (rowTop >= rowEnd || rowEnd <= band.top || rowTop >= band.bottom) return 0;
   shader.triangle(v, id);
 
   uint64_t written = 0;
@@ -97,26 +97,31 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
       b1 += g1.x, b2 += g2.x;  // one pixel right
     }
   };
-  // The long edge runs the whole height; the short side changes edge at m.
+  // The long edge runs the whole height; the short side changes edge at m. Each
+  // edge starts at the triangle's first row and steps from there, in every band:
+  // x after k float steps is not x computed at row k, and each row must get the x
+  // one thread gives it. Rows above the band are stepped through, not drawn.
   EdgeDda lng = edge_at(a, c, rowTop);
   auto half = [&](int y0, int y1, glm::vec2 from, glm::vec2 to) {
     if (y0 >= y1) return;  // also keeps dx/dy of a horizontal edge from being computed
     EdgeDda shrt = edge_at(from, to, y0);
     for (int y = y0; y < y1; ++y, lng.step(), shrt.step()) {
+      if (y < band.top) continue;
       if (midRight) span(y, lng.x, shrt.x);
       else span(y, shrt.x, lng.x);
     }
   };
-  half(rowTop, rowMid, a, m);
-  half(rowMid, rowEnd, m, c);
+  const int last = std::min(rowEnd, band.bottom);
+  half(rowTop, std::min(rowMid, last), a, m);
+  half(rowMid, last, m, c);
   return written;
 }
 
 }  // namespace
 
 void raster_dda(Frame& f) {
-  raster::draw_triangles(f, [](const Frame& fr, auto& shader, const uint32_t* v, uint32_t id) {
-    return draw_triangle(fr, shader, v, id);
+  raster::draw_triangles(f, [](const Frame& fr, raster::Band band, auto& shader, const uint32_t* v, uint32_t id) {
+    return draw_triangle(fr, band, shader, v, id);
   });
 }
 

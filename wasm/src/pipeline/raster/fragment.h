@@ -12,12 +12,14 @@
 // The rasterizers are templates over the shader (with_shader picks it once per
 // frame), so there is no virtual call and no switch per pixel.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
 
 #include <glm/glm.hpp>
 
+#include "core/threads.h"
 #include "pipeline/frame.h"
 #include "pipeline/lighting.h"
 #include "pipeline/raster/interpolate.h"
@@ -358,18 +360,40 @@ void with_shader(const Frame& f, Fn&& fn) {
   }
 }
 
-// A rasterizer's whole stage: draw(frame, shader, vertices, id) for every triangle
-// in draw order, returning the fragments it wrote.
+// The rows [top, bottom) of the target that one thread draws.
+struct Band {
+  int top, bottom;
+};
+
+// Band i of n: the target's rows in n runs as even as whole rows allow.
+inline Band band_of(int height, int n, int i) { return {height * i / n, height * (i + 1) / n}; }
+
+// A rasterizer's whole stage: draw(frame, band, shader, vertices, id) for every
+// triangle in draw order, returning the fragments it wrote in the band's rows. With
+// more than one thread, each draws a band of rows with a shader of its own. A pixel
+// lies in one band, and every band takes the triangles in draw order, so each pixel
+// meets the same fragments in the same order as on one thread, each worked out by
+// the same operations (a rasterizer's values at a pixel do not depend on the row it
+// starts from): the picture is the one thread's, to the bit.
 template <class Draw>
 void draw_triangles(Frame& f, Draw&& draw) {
-  with_shader(f, [&](auto& shader) {
-    const uint32_t* tris = f.drawTris.data();
-    const uint32_t n = uint32_t(f.drawIds.size());
-    uint64_t written = 0;
-    for (uint32_t i = 0; i < n; ++i) written += draw(f, shader, tris + 3 * i, f.drawIds[i]);
-    if constexpr (std::decay_t<decltype(shader)>::kBatched) shader.finish(f.target.color);
-    f.pixelsWritten += written;
-  });
+  const Framebuffer& t = f.target;
+  const int bands = std::clamp(std::min(f.options->threads, available_threads()), 1, std::max(t.height, 1));
+  uint64_t written[kMaxThreads] = {};
+  auto part = [&](int i) {
+    const Band band = band_of(t.height, bands, i);
+    with_shader(f, [&](auto& shader) {
+      const uint32_t* tris = f.drawTris.data();
+      const uint32_t n = uint32_t(f.drawIds.size());
+      uint64_t w = 0;
+      for (uint32_t k = 0; k < n; ++k) w += draw(f, band, shader, tris + 3 * k, f.drawIds[k]);
+      if constexpr (std::decay_t<decltype(shader)>::kBatched) shader.finish(t.color);
+      written[i] = w;
+    });
+  };
+  frame_team().run(bands, part);
+  for (int i = 0; i < bands; ++i) f.pixelsWritten += written[i];
+  f.threads = bands;
 }
 
 }  // namespace raster

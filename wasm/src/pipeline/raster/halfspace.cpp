@@ -128,18 +128,20 @@ __attribute__((noinline)) uint64_t fill4(const Framebuffer& target, S& shader, c
 }
 
 template <class S>
-uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id) {
+uint64_t draw_triangle(const Frame& f, raster::Band band, S& shader, const uint32_t* v, uint32_t id) {
   const Framebuffer& t = f.target;
   const Corners c = raster::load_corners(f, v);
   const int32_t* X = c.x;
   const int32_t* Y = c.y;
 
-  // Bounding box of the pixel centres the triangle can cover, clipped to the target.
-  // Most triangles of a dense mesh span no centre at all: they end here, first.
+  // Bounding box of the pixel centres the triangle can cover, clipped to the target
+  // and the band. Most triangles of a dense mesh span no centre at all: they end
+  // here, first. Edge functions are exact integers at any centre, so starting at the
+  // band's first row changes no value.
   int minX = std::max(first_centre(std::min({X[0], X[1], X[2]})), 0);
   int maxX = std::min(last_centre(std::max({X[0], X[1], X[2]})), t.width - 1);
-  int minY = std::max(first_centre(std::min({Y[0], Y[1], Y[2]})), 0);
-  int maxY = std::min(last_centre(std::max({Y[0], Y[1], Y[2]})), t.height - 1);
+  int minY = std::max(first_centre(std::min({Y[0], Y[1], Y[2]})), band.top);
+  int maxY = std::min(last_centre(std::max({Y[0], Y[1], Y[2]})), band.bottom - 1);
   if (minX > maxX || minY > maxY) return 0;
 
   const int64_t area = raster::twice_area(c);
@@ -171,8 +173,8 @@ uint64_t draw_triangle(const Frame& f, S& shader, const uint32_t* v, uint32_t id
 }  // namespace
 
 void raster_halfspace(Frame& f) {
-  raster::draw_triangles(f, [](const Frame& fr, auto& shader, const uint32_t* v, uint32_t id) {
-    return draw_triangle(fr, shader, v, id);
+  raster::draw_triangles(f, [](const Frame& fr, raster::Band band, auto& shader, const uint32_t* v, uint32_t id) {
+    return draw_triangle(fr, band, shader, v, id);
   });
 }
 

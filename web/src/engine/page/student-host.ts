@@ -190,6 +190,7 @@ export class StudentHost implements StageHost {
       student: STAGES.filter((_, i) => frame.student & (1 << i)),
       onePass: frame.onePass,
       fps,
+      threads: frame.stats.threads,
     });
   }
 

@@ -184,6 +184,7 @@ export class Requests {
     this.pageBase = base;
     const [core, models] = await Promise.all([EaselCore.create(wasmBase, shared), fetchModelIndex(base)]);
     this.core = core;
+    core.set({ threads: core.availableThreads }); // every core, until set() pins a count
     const path =
       shared && typeof SharedArrayBuffer !== 'undefined' && core.memory instanceof SharedArrayBuffer
         ? 'shared'
@@ -194,7 +195,7 @@ export class Requests {
     if (restore) {
       // A restart: the page knows the shapes already; what it needs is the picture back, fast.
       await this.restore(restore);
-      return { path, width: core.width, height: core.height, variants, shapes: {}, models: this.fileModels };
+      return { ...this.about(path), variants, shapes: {} };
     }
     // Count each shape's triangles once, so the model picker can show them.
     const shapes: Record<string, number> = {};
@@ -205,7 +206,12 @@ export class Requests {
         shapes[name] = 0;
       }
     }
-    return { path, width: core.width, height: core.height, variants, shapes, models: this.fileModels };
+    return { ...this.about(path), variants, shapes };
+  }
+
+  private about(path: InitInfo['path']): Omit<InitInfo, 'variants' | 'shapes'> {
+    const core = this.core!;
+    return { path, width: core.width, height: core.height, models: this.fileModels, threads: core.availableThreads };
   }
 
   /** Takes over the state of a render thread that was stopped: options (camera,
