@@ -121,8 +121,9 @@ async function main() {
         variants: window.easel.variants('raster'),
         outside: Object.keys(window.easelBaselines ?? {}),
         models: window.easel.models(),
+        threads: window.easel.availableThreads(),
       }));
-      const renderers = rendererNames(offered.variants, offered.outside);
+      const renderers = rendererNames(offered.variants, offered.outside, offered.threads);
       if (!renderers.includes('webgl2'))
         console.warn('bench: this build has no webgl2 renderer: no baseline, no figures against WebGL2');
       const { rows: specs, missing } = planRows(plan, { renderers, models: offered.models });

@@ -13,12 +13,14 @@ const picture = (...pixels: number[][]) => new Uint8ClampedArray(pixels.flatMap(
 function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
   const log: string[] = [];
   let raster = '';
+  let threads = 1;
   const easel = {
     async load(name: string, options?: { tessellation?: number }) {
       log.push(`load ${name}${options?.tessellation ? ` at ${options.tessellation}` : ''}`);
     },
-    set(options: { raster?: string; shading?: string }) {
+    set(options: { raster?: string; shading?: string; threads?: number }) {
       raster = options.raster ?? raster;
+      threads = options.threads ?? threads;
       log.push(`set ${options.shading} ${raster}`);
     },
     async frame() {},
@@ -26,7 +28,14 @@ function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
       log.push(`bench ${frames}`);
       return { medianMs: 4, p95Ms: 5, fps: 250, stages: { raster: 2 }, frames, renderMs: 3 };
     },
-    stats: () => ({ trianglesIn: 2256, trianglesDrawn: 1054, heapBytes: 2 ** 26, streams: ['position', 'color'] }),
+    stats: () => ({
+      trianglesIn: 2256,
+      trianglesDrawn: 1054,
+      heapBytes: 2 ** 26,
+      streams: ['position', 'color'],
+      threads,
+    }),
+    availableThreads: () => 2,
     async error() {
       log.push('error');
       return { coverage: 0.001, maxDiff: 5, meanDiff: 0.1, psnr: 40, depthOrder: -1 };
@@ -103,6 +112,16 @@ describe('measureRow', () => {
     expect(row.error).toEqual({ coverage: 0.001, maxDiff: 5, meanDiff: 0.1, psnr: 40 });
     expect(row.depthOrder).toBeNull(); // -1: this renderer cannot say which triangle won
     expect(row.versusWebgl2).toBeNull();
+  });
+
+  test('draws a row on every thread the page has, and an @n row on n of them, as the exact variant', async () => {
+    const log = standIn();
+    expect(await measureRow(spec({ renderer: 'easel:halfspace' }))).toMatchObject({ threads: 2 });
+    expect(await measureRow(spec({ renderer: 'easel:halfspace@1', load: false }))).toMatchObject({
+      renderer: 'easel:halfspace@1',
+      threads: 1,
+    });
+    expect(log.filter((l) => l.startsWith('set'))).toEqual(['set gouraud halfspace', 'set gouraud halfspace']);
   });
 
   test('loads a teapot of the cost-against-work ladder at its tessellation', async () => {
@@ -197,6 +216,16 @@ describe('plans', () => {
       'canvas2d',
       'webgl2',
     ]);
+  });
+
+  test('name the exact variant on one thread beside it where the page has more', () => {
+    expect(rendererNames(['dda', 'halfspace', 'webgl2'], [], 2)).toEqual([
+      'easel:dda',
+      'easel:halfspace',
+      'easel:halfspace@1',
+      'webgl2',
+    ]);
+    expect(rendererNames(['dda', 'halfspace'], [], 1)).toEqual(['easel:dda', 'easel:halfspace']);
   });
 
   test('name the renderers outside the pipeline the page offers last, and only those the plan knows', () => {

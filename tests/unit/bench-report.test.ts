@@ -124,11 +124,13 @@ describe('the report', () => {
     const speed = section(md, 'Speed against error');
     expect(speed).toContain('![Speed against error](speed-error.svg)');
     expect(speed.indexOf('### easel:halfspace')).toBeLessThan(speed.indexOf('### webgl2'));
-    expect(speed).toContain('| teapot | 2,256 | gouraud | 418 | 10.0 | 12.0 | 0% | 1 | 0.010 | 60.0 | 0 | — | — | — |');
-    expect(speed).toContain('| spot | 5,856 | gouraud | 433 | 10.0 | 12.0 | 0% | 0 | 0 | ∞ | 0 |');
+    expect(speed).toContain(
+      '| teapot | 2,256 | gouraud | 1 | 418 | 10.0 | 12.0 | 0% | 1 | 0.010 | 60.0 | 0 | — | — | — |',
+    );
+    expect(speed).toContain('| spot | 5,856 | gouraud | 1 | 433 | 10.0 | 12.0 | 0% | 0 | 0 | ∞ | 0 |');
     // Wireframe: no reference, but the comparison with WebGL2.
     expect(speed).toContain(
-      '| teapot | 2,256 | wireframe | 100 | 10.0 | 12.0 | — | — | — | — | — | 1.3% | 0.50 | 30.0 |',
+      '| teapot | 2,256 | wireframe | 1 | 100 | 10.0 | 12.0 | — | — | — | — | — | 1.3% | 0.50 | 30.0 |',
     );
   });
 
@@ -159,6 +161,26 @@ describe('the report', () => {
     // Without either row, neither is described.
     expect(md).not.toContain('`webgl2-app` is');
     expect(md).not.toContain('Against WebGL2 as an application');
+  });
+
+  test('says how many threads the easel rows drew on, and the one-thread row beside them', () => {
+    const app = row({ model: 'teapot', triangles: 2256, renderer: 'webgl2-app', fps: 300, threads: null });
+    const many = rows.map((r) => (r.renderer === 'easel:halfspace' ? { ...r, threads: 2 } : r));
+    const alone = row({ model: 'teapot', triangles: 2256, renderer: 'easel:halfspace@1', fps: 209, threads: 1 });
+    const report = markdownReport({ ...result, rows: [...many, alone, app] });
+    const paper = section(report, 'Table 1');
+    expect(paper).toContain(
+      'The easel rows are drawn on 2 threads, the render thread and 1 more; `easel:halfspace@1` on the render thread alone.',
+    );
+    expect(paper).toContain(
+      '`easel:halfspace@1` is the exact variant with its raster stage on the render thread alone',
+    );
+    expect(paper).toContain('| Teapot | 300 | 1.39× | 0.37× | 0.70× |');
+    expect(section(report, 'Speed against error')).toContain('| teapot | 2,256 | gouraud | 2 | 418 |');
+    // All on one thread: said so.
+    expect(section(markdownReport({ ...result, rows: [...rows, app] }), 'Table 1')).toContain(
+      'Every easel row is drawn on one thread, the render thread.',
+    );
   });
 
   test('fits cost against work', () => {

@@ -5,6 +5,7 @@ export function row(fields: Partial<Row> & Pick<Row, 'model' | 'renderer'>): Row
   return {
     triangles: 1000,
     mode: 'gouraud',
+    threads: 1,
     medianMs: 10,
     p95Ms: 12,
     fps: 100,

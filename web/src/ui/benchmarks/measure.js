@@ -26,7 +26,7 @@
  * @property {number} [tessellation] The teapot at this tessellation, made by the module and loaded as a mesh.
  * @property {boolean} load Load the model first (the first row of each model).
  * @property {string} mode
- * @property {string} renderer `easel:<variant>`, `canvas2d`, `webgl2`, or one outside the pipeline (`webgl2-app`).
+ * @property {string} renderer `easel:<variant>` (on every thread; `easel:<variant>@n` on n), `canvas2d`, `webgl2`, or one outside the pipeline (`webgl2-app`).
  * @property {number} width
  * @property {number} height
  * @property {number[]} background
@@ -57,6 +57,7 @@
  * @property {number} triangles
  * @property {string} mode
  * @property {string} renderer
+ * @property {number | null} threads What the pipeline's raster stage drew on (null: a renderer outside it).
  * @property {number} medianMs
  * @property {number} p95Ms
  * @property {number} fps
@@ -120,7 +121,10 @@ export async function measureRow(spec) {
   // A renderer outside the pipeline draws from its own copy of the scene, while the
   // pipeline shows the same scene with its exact raster.
   const outside = window.easelBaselines?.[spec.renderer] ?? null;
-  const raster = outside ? 'halfspace' : spec.renderer.replace(/^easel:/, '');
+  const raster = outside ? 'halfspace' : spec.renderer.replace(/^easel:/, '').replace(/@\d+$/, '');
+  // `easel:<variant>@n` on n threads, any other on every one the page has.
+  const pinned = /@(\d+)$/.exec(spec.renderer);
+  const threads = pinned ? Number(pinned[1]) : easel.availableThreads();
   /** @type {import('../../engine/options.js').Options} */
   const options = {
     width: spec.width,
@@ -132,6 +136,7 @@ export async function measureRow(spec) {
     cull: true,
     debug: 'none',
     background: spec.background,
+    threads,
   };
   const renderer = outside ?? easel;
 
@@ -169,6 +174,7 @@ export async function measureRow(spec) {
     triangles: stats.trianglesIn,
     mode: spec.mode,
     renderer: spec.renderer,
+    threads: outside ? null : easel.stats().threads,
     medianMs: timing.medianMs,
     p95Ms: timing.p95Ms,
     fps: timing.fps,

@@ -82,18 +82,24 @@ export const PLANS = {
  */
 export const OUTSIDE_RENDERERS = { 'webgl2-app': ['gouraud'] };
 
+/** The exact variant pinned to one thread, beside it on every core: what the threads buy. */
+export const ONE_THREAD = 'easel:halfspace@1';
+
 /**
  * Renderer names for the raster variants: `easel:<variant>` for the pipeline's
- * own, then the browser's Canvas 2D and WebGL2 under their names, then the
- * renderers outside the pipeline that the page offers.
+ * own, drawn on every thread the page has, and where that is more than one the
+ * exact variant on one thread (ONE_THREAD); then the browser's Canvas 2D and WebGL2
+ * under their names, then the renderers outside the pipeline that the page offers.
  * @param {string[]} variants
  * @param {string[]} [outside] The names window.easelBaselines holds.
+ * @param {number} [threads] How many the page can draw on (easel.availableThreads()).
  * @returns {string[]}
  */
-export function rendererNames(variants, outside = []) {
+export function rendererNames(variants, outside = [], threads = 1) {
   const browser = ['canvas2d', 'webgl2'];
   return [
     ...variants.filter((v) => !browser.includes(v)).map((v) => `easel:${v}`),
+    ...(threads > 1 && variants.includes('halfspace') ? [ONE_THREAD] : []),
     ...browser.filter((v) => variants.includes(v)),
     ...outside.filter((r) => r in OUTSIDE_RENDERERS),
   ];

@@ -4,7 +4,7 @@
 // @ts-check
 import { LADDER_MODE, costFits, ladderOf } from './fit.js';
 import * as f from './format.js';
-import { OUTSIDE_RENDERERS, renderersOf } from './plan.js';
+import { ONE_THREAD, OUTSIDE_RENDERERS, renderersOf } from './plan.js';
 import { SPEED_ERROR_MODE } from './plots.js';
 
 /** @typedef {import('./measure.js').Row} Row */
@@ -56,8 +56,10 @@ const TABLE_MODE = 'gouraud';
 
 const NONE = '—';
 
-/** What sets the two WebGL2 renderers apart, said beside Table 1. */
+/** What sets some renderers apart, said beside Table 1. */
 const RENDERER_NOTES = {
+  [ONE_THREAD]:
+    '`easel:halfspace@1` is the exact variant with its raster stage on the render thread alone, where `easel:halfspace` draws bands of rows on every core: the same picture, to the bit.',
   webgl2:
     '`webgl2` is the pipeline’s own triangle list drawn on the GPU (SwiftShader in headless Chromium) in place of its stages, its whole picture read back into the pipeline’s frame and presented as any variant’s, every frame: the renderer that slots into the pipeline.',
   'webgl2-app':
@@ -160,9 +162,23 @@ function againstApp(rows) {
 
 ### Against WebGL2 as an application uses it
 
-Each renderer's frames per second as a multiple of \`webgl2-app\`'s (above 1: faster), ${TABLE_MODE}, in this run. Every easel row is drawn on one thread, the render thread.
+Each renderer's frames per second as a multiple of \`webgl2-app\`'s (above 1: faster), ${TABLE_MODE}, in this run.${threadsNote(rows)}
 
 ${table(['model', 'webgl2-app fps', ...others], body)}`;
+}
+
+/**
+ * How many threads the easel rows drew on, said once.
+ * @param {Row[]} rows
+ */
+function threadsNote(rows) {
+  const easel = rows.filter((r) => r.renderer.startsWith('easel:') && r.renderer !== ONE_THREAD);
+  const counts = new Set(easel.map((r) => r.threads));
+  const [n] = counts;
+  if (counts.size !== 1 || !n) return '';
+  if (n === 1) return ' Every easel row is drawn on one thread, the render thread.';
+  const alone = rows.some((r) => r.renderer === ONE_THREAD) ? `; \`${ONE_THREAD}\` on the render thread alone` : '';
+  return ` The easel rows are drawn on ${n} threads, the render thread and ${n - 1} more${alone}.`;
 }
 
 /** @param {import('./measure.js').PictureError | null} e */
@@ -174,6 +190,7 @@ const SPEED_HEADER = [
   'model',
   'triangles',
   'mode',
+  'threads',
   'fps',
   'median ms',
   'p95 ms',
@@ -196,6 +213,7 @@ function speedAgainstError(rows) {
         r.model,
         f.count(r.triangles),
         r.mode,
+        r.threads ? String(r.threads) : NONE,
         f.fps(r.fps),
         f.ms(r.medianMs),
         f.ms(r.p95Ms),

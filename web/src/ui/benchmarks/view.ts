@@ -229,7 +229,11 @@ export class BenchmarksView {
 
   private async runLive(): Promise<void> {
     const easel = window.easel;
-    const renderers = rendererNames(easel.variants('raster'), Object.keys(window.easelBaselines ?? {}));
+    const renderers = rendererNames(
+      easel.variants('raster'),
+      Object.keys(window.easelBaselines ?? {}),
+      easel.availableThreads(),
+    );
     const { rows: specs, missing } = planRows(PLANS[livePlanName()], { renderers, models: easel.models() });
     const student = easel.student.active();
     const note = student.length ? `your ${student.join(', ')} code is running: these rows measure it` : '';
