@@ -109,8 +109,9 @@ int easel_set_debug(int d);
 int easel_set_zbuffer(int on);
 int easel_set_depth(int mode);
 int easel_set_cull(int on);
-// The raster stage's threads: 1 to easel_available_threads(), which is 1 in the
-// module without shared memory. A frame on N threads is the frame on 1, to the bit.
+// The threads the reference stages draw on: 1 to easel_available_threads(), which is
+// 1 in the module without shared memory. A frame on N threads is the frame on 1, to
+// the bit.
 int easel_available_threads(void);
 int easel_set_threads(int threads);
 int easel_set_background(uint32_t rgba);
@@ -144,7 +145,8 @@ double easel_stat_pixels_written(void);
 uint32_t easel_stat_allocations(void);
 uint32_t easel_stat_streams(void);
 double easel_stat_stream_bytes(void);
-int easel_stat_threads(void);  // how many the last frame's raster stage drew on
+// How many threads the last frame's raster stage drew on.
+int easel_stat_threads(void);
 double easel_heap_bytes(void);
 // The milliseconds the frame begun last spent clearing its buffers (part of easel_frame_begin).
 double easel_frame_clear_ms(void);

@@ -535,6 +535,22 @@ void shapes(std::mt19937& rng) {
     }
 }
 
+// Shapes large enough that the vertex and triangle loops of the reference stages
+// split over threads (pipeline/runs.h), so that draw() compares their runs, and
+// how they are closed up, with one thread.
+void large_shapes(std::mt19937& rng) {
+  for (const char* shape : {"sphere", "torus"}) {
+    const std::string scene = std::string(shape) + "/256";
+    g_drawing = "load_shape " + scene;
+    if (easel_load_shape(shape, 256) != 0) {
+      CHECK(false, scene, "load_shape failed: " + error_text());
+      continue;
+    }
+    const std::string textured = scene + " " + use_texture(int(std::strlen(shape)));
+    for (int c : {0, 5, 7}) draw_all(textured, Place(), 64, 48, kCameras[c], some_switches(rng, 8));
+  }
+}
+
 // Shapes scaled by 1e-6 and 1e6 through the object transform, squashed flat or to
 // a point, mirrored, and placed near 1e6 by the world transform; the cameras
 // scaled with them, or not.
@@ -1037,6 +1053,7 @@ int main() {
     std::fflush(stdout);
   };
   phase("shapes", [&] { shapes(rng); });
+  phase("large shapes", [&] { large_shapes(rng); });
   phase("scaled shapes", [&] { scaled_shapes(rng); });
   phase("meshes", [&] { meshes(rng); });
   phase("lights", [&] { lights(rng); });

@@ -6,14 +6,8 @@
 namespace easel {
 
 void stage_object(Frame& f) {
-  for (const ObjectRange& o : f.list->objects) {
-    transform_points(f.position.data(), f.position.data(), o.firstVertex, o.vertexCount, o.object);
-    if (!f.normal.empty())
-      transform_directions(f.normal.data(), f.normal.data(), o.firstVertex, o.vertexCount,
-                           normal_matrix(glm::mat3(o.object)));
-    if (!f.tangent.empty())
-      transform_directions(f.tangent.data(), f.tangent.data(), o.firstVertex, o.vertexCount, glm::mat3(o.object));
-  }
+  for (const ObjectRange& o : f.list->objects)
+    transform_object(f, o, o.object, normal_matrix(glm::mat3(o.object)), glm::mat3(o.object));
 }
 
 }  // namespace easel

@@ -40,7 +40,7 @@ struct Options {
   Debug debug = Debug::None;
   Camera camera;
   uint32_t background = 0xff2a2420;  // RGBA8 as stored: a dark blue-grey
-  int threads = 1;                   // the raster stage's, at most available_threads() (core/threads.h)
+  int threads = 1;                   // the reference stages' loops', at most available_threads() (core/threads.h)
 };
 
 // The streams named in docs/design.md, as bits; the pipeline allocates only those the

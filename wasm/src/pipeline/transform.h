@@ -6,6 +6,10 @@
 
 #include <glm/glm.hpp>
 
+#include "pipeline/frame.h"
+#include "pipeline/runs.h"
+#include "scene/scene.h"
+
 namespace easel {
 
 // p = M * (p, 1) for vertices [first, first + count) of an xyz stream.
@@ -59,6 +63,18 @@ template <class T>
 glm::mat<3, 3, T> normal_matrix(const glm::mat<3, 3, T>& m) {
   const glm::mat<3, 3, T> cofactor(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
   return glm::determinant(m) < 0 ? -cofactor : cofactor;
+}
+
+// One object's vertices [o.firstVertex, + o.vertexCount) of the frame's position,
+// normal and tangent streams, in place: points by m, normals by normals, tangents by
+// tangents, in runs on the frame's threads.
+inline void transform_object(Frame& f, const ObjectRange& o, const glm::mat4& m, const glm::mat3& normals,
+                             const glm::mat3& tangents) {
+  Runs(f, o.firstVertex, o.vertexCount).each([&](Run r) {
+    transform_points(f.position.data(), f.position.data(), r.first, r.count, m);
+    if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), r.first, r.count, normals);
+    if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), r.first, r.count, tangents);
+  });
 }
 
 }  // namespace easel

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "pipeline/runs.h"
 #include "pipeline/stages.h"
 #include "pipeline/transform.h"
 #include "scene/scene.h"
@@ -25,23 +26,36 @@ Vec3<T> face_normal(const Vec3<T>& p0, const Vec3<T>& p1, const Vec3<T>& p2) {
   return cross(p1 - p0, p2 - p0);
 }
 
+// The triangles that face the eye, in list order. Each run of triangles keeps its
+// own where it starts in `visible`; the runs' lists are then closed up in order.
 void cull(Frame& f) {
   const uint32_t* idx = f.list->indices.data();
   const uint32_t T = f.list->triangleCount();
   f.visible.resize(T);
-  uint32_t kept = 0;
+  uint32_t* visible = f.visible.data();
   if (!f.options->cull) {
-    for (uint32_t t = 0; t < T; ++t) f.visible[t] = t;
+    for (uint32_t t = 0; t < T; ++t) visible[t] = t;
     return;
   }
   const Projection projection = f.options->camera.projection;
   const float* p = f.position.data();
-  for (uint32_t t = 0; t < T; ++t) {
-    const Vec3<float> p0 = load3<float>(p, idx[3 * t]);
-    const Vec3<float> n = face_normal(p0, load3<float>(p, idx[3 * t + 1]), load3<float>(p, idx[3 * t + 2]));
-    if (front_facing(p0, n, projection)) f.visible[kept++] = t;
+  const Runs runs(f, 0, T);
+  uint32_t kept[kMaxThreads];
+  runs.each([&](Run r) {
+    uint32_t n = 0;
+    for (uint32_t t = r.first; t < r.first + r.count; ++t) {
+      const Vec3<float> p0 = load3<float>(p, idx[3 * t]);
+      const Vec3<float> normal = face_normal(p0, load3<float>(p, idx[3 * t + 1]), load3<float>(p, idx[3 * t + 2]));
+      if (front_facing(p0, normal, projection)) visible[r.first + n++] = t;
+    }
+    kept[r.index] = n;
+  });
+  uint32_t total = kept[0];
+  for (int i = 1; i < runs.size(); ++i) {
+    std::memmove(visible + total, visible + runs[i].first, kept[i] * sizeof(uint32_t));
+    total += kept[i];
   }
-  f.visible.resize(kept);
+  f.visible.resize(total);
 }
 
 // Floats ordered as unsigned integers: flip all bits of negatives, the sign of the rest.
@@ -78,7 +92,7 @@ void light_faces(Frame& f) {
   const Material material = f.material;
   const Lights lights = f.lights;
   const Projection projection = f.options->camera.projection;
-  for_vertices(0, uint32_t(f.visible.size()), [=](auto lanes, uint32_t i) {
+  for_vertices_in_runs(f, 0, uint32_t(f.visible.size()), [=](auto lanes, uint32_t i) {
     using T = decltype(lanes);
     uint32_t corner[3][4];
     for (int k = 0; k < int(sizeof(T) / sizeof(float)); ++k)
@@ -109,7 +123,7 @@ void light_vertices(Frame& f) {
   float* color = f.color.data();
   const Material material = f.material;
   const Lights lights = f.lights;
-  for_vertices(0, f.vertexCount(), [=](auto lanes, uint32_t v) {
+  for_vertices_in_runs(f, 0, f.vertexCount(), [=](auto lanes, uint32_t v) {
     using T = decltype(lanes);
     const Vec3<T> a = modelColors ? load3<T>(color, v) : splat3<T>(albedo.x, albedo.y, albedo.z);
     store3(color, v, phong(load3<T>(p, v), load3<T>(n, v), a, material, lights));
@@ -135,9 +149,12 @@ void stage_view(Frame& f) {
   const uint32_t V = f.vertexCount();
   const glm::mat3 rotation(f.viewMatrix);
   const Camera& c = f.options->camera;
-  transform_points_from(f.position.data(), f.position.data(), 0, V, glm::vec3(c.eye[0], c.eye[1], c.eye[2]), rotation);
-  if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), 0, V, rotation);
-  if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), 0, V, rotation);
+  const glm::vec3 eye(c.eye[0], c.eye[1], c.eye[2]);
+  Runs(f, 0, V).each([&](Run r) {
+    transform_points_from(f.position.data(), f.position.data(), r.first, r.count, eye, rotation);
+    if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), r.first, r.count, rotation);
+    if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), r.first, r.count, rotation);
+  });
   cull_and_light(f);
 }
 
@@ -156,14 +173,9 @@ void stage_model_view(Frame& f) {
     const glm::dmat4 placed = glm::dmat4(o.world) * glm::dmat4(o.object);
     glm::mat4 m{glm::mat3(view * glm::dmat3(placed))};
     m[3] = glm::vec4(glm::vec3(view * (glm::dvec3(placed[3]) - eye)), 1.0f);
-    transform_points(f.position.data(), f.position.data(), o.firstVertex, o.vertexCount, m);
     const glm::dmat3 turn = view * glm::dmat3(glm::mat3(o.world));
     const glm::dmat3 object{glm::mat3(o.object)};
-    if (!f.normal.empty())
-      transform_directions(f.normal.data(), f.normal.data(), o.firstVertex, o.vertexCount,
-                           glm::mat3(turn * normal_matrix(object)));
-    if (!f.tangent.empty())
-      transform_directions(f.tangent.data(), f.tangent.data(), o.firstVertex, o.vertexCount, glm::mat3(turn * object));
+    transform_object(f, o, m, glm::mat3(turn * normal_matrix(object)), glm::mat3(turn * object));
   }
   cull_and_light(f);
 }

@@ -9,12 +9,8 @@ namespace easel {
 
 void stage_world(Frame& f) {
   for (const ObjectRange& o : f.list->objects) {
-    transform_points(f.position.data(), f.position.data(), o.firstVertex, o.vertexCount, o.world);
     const glm::mat3 rotation(o.world);
-    if (!f.normal.empty())
-      transform_directions(f.normal.data(), f.normal.data(), o.firstVertex, o.vertexCount, rotation);
-    if (!f.tangent.empty())
-      transform_directions(f.tangent.data(), f.tangent.data(), o.firstVertex, o.vertexCount, rotation);
+    transform_object(f, o, o.world, rotation, rotation);
   }
 }
 

@@ -103,9 +103,10 @@ export interface Options {
   material?: Material;
   /** World-space lights (at most 4); they replace the current ones. */
   lights?: Light[];
-  /** The threads the raster stage draws on, from 1 to what the page can have (its
-   * cores where it is cross-origin isolated, else 1). A frame on several is the
-   * frame on one, to the bit. */
+  /** The threads the reference stages draw on (the raster stage in bands of rows,
+   * the vertex and triangle loops of object, world and view in runs), from 1 to what
+   * the page can have: its cores where it is cross-origin isolated, else 1. A frame
+   * on several is the frame on one, to the bit. */
   threads?: number;
 }
 

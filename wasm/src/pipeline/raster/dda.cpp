@@ -93,7 +93,10 @@ uint64_t draw_triangle(const Frame& f, raster::Band band, S& shader, const uint3
     float b1 = glm::dot(g1, q), b2 = glm::dot(g2, q);
     for (int x = x0, pix = y * t.width + x0; x < x1; ++x, ++pix) {
       glm::vec3 b(1.0f - b1 - b2, b1, b2);
-      written += write_fragment(t, shader, pix, depth.at(b1, b2), b);
+      // b1 and b2, stepped in float, can land a hair outside the triangle at its
+      // edges, and the depth with them past its corners' (0 for a corner on the near
+      // plane): kept in the z-buffer's [0, 1], as a GPU keeps depth in its range.
+      written += write_fragment(t, shader, pix, std::clamp(depth.at(b1, b2), 0.0f, 1.0f), b);
       b1 += g1.x, b2 += g2.x;  // one pixel right
     }
   };
@@ -120,7 +123,8 @@ uint64_t draw_triangle(const Frame& f, raster::Band band, S& shader, const uint3
 }  // namespace
 
 void raster_dda(Frame& f) {
-  raster::draw_triangles(f, [](const Frame& fr, raster::Band band, auto& shader, const uint32_t* v, uint32_t id) {
+  static raster::BandCuts cuts;  // one pipeline, one frame at a time
+  raster::draw_triangles(f, cuts, [](const Frame& fr, raster::Band band, auto& shader, const uint32_t* v, uint32_t id) {
     return draw_triangle(fr, band, shader, v, id);
   });
 }

@@ -19,9 +19,11 @@
 
 #include <glm/glm.hpp>
 
+#include "core/clock.h"
 #include "core/threads.h"
 #include "pipeline/frame.h"
 #include "pipeline/lighting.h"
+#include "pipeline/raster/bands.h"
 #include "pipeline/raster/interpolate.h"
 #include "pipeline/raster/texture_sample.h"
 
@@ -360,14 +362,6 @@ void with_shader(const Frame& f, Fn&& fn) {
   }
 }
 
-// The rows [top, bottom) of the target that one thread draws.
-struct Band {
-  int top, bottom;
-};
-
-// Band i of n: the target's rows in n runs as even as whole rows allow.
-inline Band band_of(int height, int n, int i) { return {height * i / n, height * (i + 1) / n}; }
-
 // A rasterizer's whole stage: draw(frame, band, shader, vertices, id) for every
 // triangle in draw order, returning the fragments it wrote in the band's rows. With
 // more than one thread, each draws a band of rows with a shader of its own. A pixel
@@ -375,13 +369,17 @@ inline Band band_of(int height, int n, int i) { return {height * i / n, height *
 // meets the same fragments in the same order as on one thread, each worked out by
 // the same operations (a rasterizer's values at a pixel do not depend on the row it
 // starts from): the picture is the one thread's, to the bit.
+// `cuts` carries where the bands were cut from one frame to the next.
 template <class Draw>
-void draw_triangles(Frame& f, Draw&& draw) {
+void draw_triangles(Frame& f, BandCuts& cuts, Draw&& draw) {
   const Framebuffer& t = f.target;
   const int bands = std::clamp(std::min(f.options->threads, available_threads()), 1, std::max(t.height, 1));
+  cuts.begin(t.height, bands);
   uint64_t written[kMaxThreads] = {};
+  double ms[kMaxThreads] = {};
   auto part = [&](int i) {
-    const Band band = band_of(t.height, bands, i);
+    const double start = now_ms();
+    const Band band = cuts.band(i);
     with_shader(f, [&](auto& shader) {
       const uint32_t* tris = f.drawTris.data();
       const uint32_t n = uint32_t(f.drawIds.size());
@@ -390,8 +388,10 @@ void draw_triangles(Frame& f, Draw&& draw) {
       if constexpr (std::decay_t<decltype(shader)>::kBatched) shader.finish(t.color);
       written[i] = w;
     });
+    ms[i] = now_ms() - start;
   };
   frame_team().run(bands, part);
+  if (bands > 1) cuts.learn(ms);
   for (int i = 0; i < bands; ++i) f.pixelsWritten += written[i];
   f.threads = bands;
 }

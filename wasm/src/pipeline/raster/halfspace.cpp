@@ -173,7 +173,8 @@ uint64_t draw_triangle(const Frame& f, raster::Band band, S& shader, const uint3
 }  // namespace
 
 void raster_halfspace(Frame& f) {
-  raster::draw_triangles(f, [](const Frame& fr, raster::Band band, auto& shader, const uint32_t* v, uint32_t id) {
+  static raster::BandCuts cuts;  // one pipeline, one frame at a time
+  raster::draw_triangles(f, cuts, [](const Frame& fr, raster::Band band, auto& shader, const uint32_t* v, uint32_t id) {
     return draw_triangle(fr, band, shader, v, id);
   });
 }
