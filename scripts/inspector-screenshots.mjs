@@ -1,9 +1,11 @@
 #!/usr/bin/env node
 // The pixel inspector's pictures in docs/: a Gouraud bunny pixel at 1280 x 720
 // (inspector-bunny.png) and 1920 x 1080 (inspector-bunny-1080.png), a student's world
-// stage beside the reference (inspector-reference.png) and a triangle cut by the near
-// plane (inspector-clipped.png), from the built page on a static
-// server, in Debian's Chromium; and the inspection's time on the bunny at 800 x 600.
+// stage beside the reference (inspector-reference.png) and its stream table with the
+// student's column marked (inspector-streams.png), and a triangle cut by the near
+// plane with the t of each vertex clipping made (inspector-clipped.png), from the
+// built page on a static server, in Debian's Chromium; and the inspection's time on
+// the bunny at 800 x 600.
 //
 //   flock /tmp/easel-make.lock npx vite build && node scripts/serve-static.mjs --dir dist --port 4199 &
 //   node scripts/inspector-screenshots.mjs [--url http://127.0.0.1:4199/]
@@ -37,6 +39,15 @@ async function inspectAt(page, fx, fy) {
   await page.waitForTimeout(200);
 }
 
+/** The inspector's panel scrolled to its section whose heading starts `title`. */
+async function scrollTo(page, title) {
+  await page.evaluate((title) => {
+    const panel = document.querySelector('.inspector');
+    const heading = [...panel.querySelectorAll('h3')].find((e) => e.textContent.startsWith(title));
+    panel.scrollTop = heading.offsetTop - 12;
+  }, title);
+}
+
 const browser = await chromium.launch(CHROMIUM);
 try {
   for (const [viewport, file] of [
@@ -60,6 +71,8 @@ try {
     });
     await inspectAt(page, 0.5, 0.45);
     await page.screenshot({ path: path.join(root, 'docs/inspector-reference.png') });
+    await scrollTo(page, 'stream table');
+    await page.screenshot({ path: path.join(root, 'docs/inspector-streams.png') });
     await page.close();
   }
 
@@ -99,12 +112,8 @@ try {
     story.corners.map((c) => c.vertex),
   );
   await inspectAt(page, 400.5 / 800, 480.5 / 600);
-  // The corners in view, the ones clipping made among them.
-  await page.evaluate(() => {
-    const panel = document.querySelector('.inspector');
-    const corners = [...panel.querySelectorAll('h3')].find((e) => e.textContent.startsWith('corners'));
-    panel.scrollTop = corners.offsetTop - 12;
-  });
+  // The corners in view: the vertices clipping made, with their t, and the corners among them.
+  await scrollTo(page, 'corners');
   await page.screenshot({ path: path.join(root, 'docs/inspector-clipped.png') });
 } finally {
   await browser.close();

@@ -58,6 +58,16 @@ test('inspect mode: a click on the bunny names the winner, as easel.inspect does
   expect(story.interpolation!.zbuffer).toBe(story.interpolation!.depth);
   await expect(page.locator('.inspector')).toContainText('edges');
 
+  // The stream table: one corner's at a time, its columns the stages, none of them the student's.
+  const table = page.locator('.inspector .stream-table:visible');
+  await expect(table).toHaveCount(1);
+  await expect(table.locator('thead th')).toContainText(['list', 'object', 'world', 'view', 'screen']);
+  await expect(table.locator('th.student')).toHaveCount(0);
+  await expect(table).toHaveAttribute('data-corner', '0');
+  await page.locator('.inspector .corner-choice').nth(1).click();
+  await expect(table).toHaveAttribute('data-corner', '1');
+  expect(story.streamTable!.corners[1].rows.position[2]).toEqual(story.corners![1].world);
+
   // The arrow keys move to the next pixel; the frame shown is the same throughout.
   await page.keyboard.press('ArrowRight');
   await expect(page.locator('.inspector .pixel-line')).toContainText(`pixel (${pixel.x + 1}, ${pixel.y})`);
@@ -122,9 +132,52 @@ test('yours beside the reference: a student world stage a little off is named as
   await expect(banner).toContainText('made by the world stage');
   await expect(page.locator('.inspector .first-difference')).toHaveCount(1);
   await expect(page.locator('.inspector .reference-value').first()).toBeVisible();
+  // The stream table marks the world column as the student's, and nothing else.
+  const marked = page.locator('.inspector .stream-table:visible thead th.student');
+  await expect(marked).toHaveText(['world · yours']);
 
   const story = await page.evaluate(() => window.easel.inspect(0, 0).catch(() => null));
   expect(story?.reference).toBeTruthy();
+  expect(pageErrors).toEqual([]);
+});
+
+test('a triangle cut by the near plane: the panel gives each vertex clipping made with its t', async ({
+  page,
+  pageErrors,
+}) => {
+  await openEasel(page);
+  // A floor that runs on behind the eye.
+  await page.evaluate(() =>
+    window.easel.loadMesh({
+      positions: new Float32Array([-5, 0, 10, 5, 0, 10, 5, 0, -10, -5, 0, -10]),
+      indices: new Uint32Array([0, 1, 2, 0, 2, 3]),
+    }),
+  );
+  await page.evaluate(() =>
+    window.easel.set({
+      shading: 'gouraud',
+      cull: false,
+      width: 800,
+      height: 600,
+      camera: { eye: [0.4, 1, 3], target: [0, 0, -2], near: 0.5, far: 50 },
+    }),
+  );
+  await page.evaluate(() => window.easel.frame());
+  const story = await page.evaluate(() => window.easel.inspect(400, 480));
+  expect(story.clipped).toBe(true);
+  const made = story.clipVertices!;
+  expect(made.length).toBeGreaterThan(0);
+  for (const m of made) {
+    expect(m.plane).toBe('near');
+    expect(m.t).toBeGreaterThan(0);
+    expect(m.t).toBeLessThan(1);
+  }
+  await page.keyboard.press('i');
+  const box = (await page.locator('#view').boundingBox())!;
+  await page.mouse.click(box.x + (400.5 / 800) * box.width, box.y + (480.5 / 600) * box.height);
+  const rows = page.locator('.inspector .clip-vertices tbody tr');
+  await expect(rows).toHaveCount(made.length);
+  await expect(rows.first()).toContainText(made[0].t.toFixed(6));
   expect(pageErrors).toEqual([]);
 });
 
@@ -136,7 +189,7 @@ test("in a lab: the button freezes the lab's picture, a click on it names the wi
   await openLabs(page, `${staticURL}/labs.html#/10-phong-shading`);
   await page.waitForFunction(() => window.easelLabs.page !== null);
   await page.click('.inspect-button');
-  const inspector = page.locator('.inspector');
+  const inspector = page.locator('.inspector:not(.check-inspector)'); // the live picture's, not a check's
   await expect(inspector).toBeVisible();
   // The panel lies over the text's column, never over the picture.
   const panel = (await inspector.boundingBox())!;
@@ -147,8 +200,11 @@ test("in a lab: the button freezes the lab's picture, a click on it names the wi
   // The left torus, left of its hole.
   const at = { x: box.x + 0.16 * box.width, y: box.y + 0.5 * box.height };
   await page.mouse.click(at.x, at.y);
-  const winner = page.locator('.inspector .winner');
+  const winner = inspector.locator('.winner');
   await expect(winner).toContainText('winner: draw');
+  // The story, its stream table included, fits the column's width.
+  await expect(inspector.locator('.stream-table:visible')).toHaveCount(1);
+  expect(await inspector.evaluate((e) => e.scrollWidth <= e.clientWidth)).toBe(true);
   const pixel = await pixelUnder(page, at);
   const story = await page.evaluate(({ x, y }) => window.easelLabs.page!.inspect(x, y), pixel);
   const w = story.coverage.winner!;

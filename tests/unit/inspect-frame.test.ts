@@ -78,6 +78,44 @@ describe('the corners before the view stage', () => {
   });
 });
 
+describe('the stream table', () => {
+  it("fills each corner's object and world columns from the stages run once more, as worked out by hand", async () => {
+    const { loop } = scene();
+    const story = await tellPixel(core, loop, 25, 39);
+    const table = story.streamTable!;
+    expect(table.student).toEqual([]);
+    const [a, b] = table.corners;
+    // List (10, 20, 0); object 0.5 p + (10, 10, 0); world + (5, 0, 0); view world - the eye (32, 32, 10).
+    expect(a.rows.position).toEqual([
+      [10, 20, 0],
+      [15, 20, 0],
+      [20, 20, 0],
+      [-12, -12, -10],
+      [-12, -12, -10],
+    ]);
+    expect(b.rows.position.slice(0, 4)).toEqual([
+      [50, 20, 0],
+      [35, 20, 0],
+      [40, 20, 0],
+      [8, -12, -10],
+    ]);
+    expect(a.rows.screenXY[4]).toEqual([20 * 256, 44 * 256]);
+  });
+
+  it("marks the student's stage column, whose entries are the student's", async () => {
+    const { loop, slots } = scene();
+    slots.set(0, oneUnitRight, MODULES);
+    const story = await tellPixel(core, loop, 26, 39);
+    expect(story.streamTable!.student).toEqual(['object']);
+    expect(story.streamTable!.corners[0].rows.position.slice(1, 3)).toEqual([
+      [16, 20, 0],
+      [21, 20, 0],
+    ]);
+    expect(story.reference!.streamTable!.student).toEqual([]);
+    expect(story.reference!.streamTable!.corners[0].rows.position[1]).toEqual([15, 20, 0]);
+  });
+});
+
 describe('yours beside the reference', () => {
   it('tells the reference frame alone when every stage is the reference', async () => {
     const { loop } = scene();

@@ -1,7 +1,8 @@
 // The pixel inspector on the real module (wasm/src/pipeline/inspect.cpp, through
 // EaselCore.inspect): edge functions worked out by hand, the top-left rule's word on
 // a centre that lies on an edge, a depth-test loser with both depths, a triangle cut
-// by the near plane, every number the frame's own, and the refusals.
+// by the near plane with the t of each vertex clipping made, the stream table, every
+// number the frame's own, and the refusals.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EaselCore } from '../../web/src/engine/core';
 import { loadModule } from './module';
@@ -179,6 +180,55 @@ describe('clipping and culling', () => {
     for (const k of kept) expect(k.outcodes).toEqual([]);
   });
 
+  it('gives each vertex clipping made its two corners, its plane and its t, as worked out by hand', () => {
+    core.set({
+      width: W,
+      height: H,
+      shading: 'gouraud',
+      cull: false,
+      zbuffer: true,
+      debug: 'none',
+      raster: 'halfspace',
+    });
+    core.set({ camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 60, near: 1, far: 100 } });
+    // The eye looks down -z from z = 5, so view = world - (0, 0, 5): the corners lie at
+    // view z -5, -3 and +5 (behind the eye), and the near plane at view z = -1.
+    core.loadMesh({
+      positions: new Float32Array([-1, -1, 0, 1, -1, 2, 0, 2, 10]),
+      indices: new Uint32Array([0, 1, 2]),
+    });
+    core.setObjectTransform(0, { translate: [0, 0, 0] });
+    core.render();
+    // A vertex's distance to the near plane in clip space, z + w, is -2f (z + n) / (f - n)
+    // for view z (f, n the far and near distances): proportional to -(z + 1), which is
+    // 4, 2 and -6 at the corners. Clipping's t is d_in / (d_in - d_out), from the inside
+    // corner: 2 / (2 + 6) = 0.25 along 1 -> 2, and 4 / (4 + 6) = 0.4 along 0 -> 2.
+    // Sutherland-Hodgman walks 0 -> 1 -> 2 -> 0, so it makes vertex 3 on 1 -> 2 first,
+    // then vertex 4 on 2 -> 0, and the polygon 0 1 3 4 is drawn as the fan 0 1 3, 0 3 4.
+    // In view space vertex 3 is (1, -1, -3) + 0.25 (-1, 3, 8) = (0.75, -0.25, -1) and
+    // vertex 4 is (-1, -1, -5) + 0.4 (1, 3, 10) = (-0.6, 0.2, -1). On screen (x = 32 +
+    // 32 cot 30° x/-z, y = 32 - 32 cot 30° y/-z) the second fan triangle has its corners
+    // at about (20.9, 43.1), (73.6, 45.9) and (-1.2, 20.9): it holds the centre of pixel (28, 40).
+    const story = core.inspect(28, 40);
+    expect(story.coverage.winner).toEqual({ draw: 1, triangle: 0, object: 0 });
+    expect(story.corners!.map((k) => k.vertex)).toEqual([0, 3, 4]);
+    expect(story.clipped).toBe(true);
+    const made = story.clipVertices!;
+    expect(made.map(({ t, ...rest }) => rest)).toEqual([
+      { vertex: 3, from: 1, to: 2, plane: 'near' },
+      { vertex: 4, from: 0, to: 2, plane: 'near' },
+    ]);
+    // t in double from the float projection's entries: within a float's rounding of the exact ratio.
+    expect(made[0].t).toBeCloseTo(0.25, 6);
+    expect(made[1].t).toBeCloseTo(0.4, 6);
+    const view = story.corners!.map((k) => k.view);
+    for (const [got, want] of [
+      [view[1], [0.75, -0.25, -1]],
+      [view[2], [-0.6, 0.2, -1]],
+    ])
+      for (const k of [0, 1, 2]) expect(got[k]).toBeCloseTo(want[k], 6);
+  });
+
   it('lists the back faces the view stage culled over the pixel', () => {
     setup({ cull: true });
     // Counter-clockwise as seen (front) and its mirror (a back face).
@@ -240,6 +290,76 @@ describe('the numbers are the frame’s own', () => {
     );
     expect(sum).toEqual(s.color);
     expect(Math.hypot(...s.normal!)).toBeCloseTo(1, 6);
+  });
+});
+
+describe('the stream table', () => {
+  it("gives each corner's entries in the list, after view and after screen, as worked out by hand", () => {
+    // The orthographic camera of raster-scene.ts: view = world - (32, 32, 10), screen
+    // (x, y) = (world x, 64 - world y), window depth (distance - near) / (far - near).
+    setup({ shading: 'gouraud' });
+    loadScreenMesh(
+      [
+        [10, 10, 2],
+        [50, 12, 2],
+        [20, 50, 2],
+      ],
+      [0, 1, 2],
+    );
+    core.render();
+    const table = core.inspect(25, 20).streamTable!;
+    expect(table.columns).toEqual(['list', 'object', 'world', 'view', 'screen']);
+    const [a] = table.corners;
+    expect(a.vertex).toBe(0);
+    expect(Object.keys(a.rows)).toEqual([
+      'position',
+      'normal',
+      'color',
+      'screenXY',
+      'screenZ',
+      'screenInvW',
+      'outcodes',
+    ]);
+    // Corner 0 at screen (10, 10), world (10, 54, 2), view (-22, 22, -8): 8 units from the eye.
+    expect(a.rows.position).toEqual([[10, 54, 2], null, null, [-22, 22, -8], [-22, 22, -8]]);
+    // In world x y (y up) the corners (10, 54), (50, 52), (20, 14) turn clockwise:
+    // (40, -2) x (10, -40) = -1580, so the face normal is -z, in view space too (the
+    // camera does not turn). Culling is off.
+    expect(a.rows.normal[0]).toEqual([0, 0, -1]);
+    expect(a.rows.normal[3]).toEqual([0, 0, -1]);
+    // No colour before the view stage lights it.
+    expect(a.rows.color.slice(0, 3)).toEqual([null, null, null]);
+    expect(a.rows.color[3]).toHaveLength(3);
+    expect(a.rows.screenXY).toEqual([null, null, null, null, [2560, 2560]]);
+    expect(a.rows.screenZ[4]![0]).toBeCloseTo(7 / 19, 6);
+    expect(a.rows.screenInvW[4]).toEqual([1]);
+    expect(a.rows.outcodes[4]).toEqual([]);
+  });
+
+  it('has a vertex clipping made only after the screen stage, blended from its corners', () => {
+    core.set({
+      width: W,
+      height: H,
+      shading: 'gouraud',
+      cull: false,
+      zbuffer: true,
+      debug: 'none',
+      raster: 'halfspace',
+    });
+    core.set({ camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 60, near: 1, far: 100 } });
+    core.loadMesh({
+      positions: new Float32Array([-1, -1, 0, 1, -1, 2, 0, 2, 10]),
+      indices: new Uint32Array([0, 1, 2]),
+    });
+    core.setObjectTransform(0, { translate: [0, 0, 0] });
+    core.render();
+    const story = core.inspect(28, 40); // the scene of the clipping test above: vertex 4 is 0 + 0.4 (2 - 0)
+    const made = story.streamTable!.corners[2];
+    expect(made.vertex).toBe(4);
+    for (const row of Object.values(made.rows)) expect(row.slice(0, 4)).toEqual([null, null, null, null]);
+    expect(made.rows.position[4]).toEqual(story.corners![2].view);
+    expect(made.rows.screenZ[4]).toEqual([0]); // on the near plane
+    expect(made.rows.outcodes[4]).toBeNull();
   });
 });
 

@@ -167,6 +167,19 @@ void coverage(Json& j, const Frame& f, const std::vector<Test>& tests, const std
 
 // ---- the winner's edges and corners -------------------------------------------
 
+// The vertex streams, as the frame and the list hold them.
+struct VertexStream {
+  const char* name;
+  size_t width;
+  Stream<float> Frame::*frame;
+  Stream<float> TriangleList::*list;
+};
+const VertexStream kVertexStreams[] = {
+    {"position", 3, &Frame::position, &TriangleList::positions}, {"normal", 3, &Frame::normal, &TriangleList::normals},
+    {"color", 3, &Frame::color, &TriangleList::colors},          {"uv", 2, &Frame::uv, &TriangleList::uvs},
+    {"tangent", 3, &Frame::tangent, &TriangleList::tangents},
+};
+
 // The fill rule's word on an edge whose function is 0 at the centre.
 const char* edge_decision(const Test& t, int i) {
   const int64_t value = t.e[i].w - t.e[i].bias;
@@ -208,6 +221,39 @@ void outcodes(Json& j, uint32_t code) {
   j.end();
 }
 
+// The vertices clipping made in this frame, each with the two it lies between, its
+// plane and its t: the screen stage run once more with recording on, on a copy of
+// the frame cut back to the list's vertices in view space, so that the frame is
+// left as drawn. The copy makes the frame's very screen vertices and draw list
+// unless the frame's screen stage was a student's; then it has nothing to tell.
+bool replay_clipping(const Frame& f, ClipRecord& made) {
+  Frame copy = f;
+  const size_t V = f.list->vertexCount();
+  for (const VertexStream& s : kVertexStreams)
+    if (!(copy.*s.frame).empty()) (copy.*s.frame).resize(s.width * V);
+  stage_screen_recording(copy, made);
+  return copy.drawTris == f.drawTris && copy.screenXY == f.screenXY && copy.screenZ == f.screenZ &&
+         copy.screenInvW == f.screenInvW;
+}
+
+// Every vertex clipping made for list triangle `triangle`: from + t (to - from), with
+// `from` inside the plane; null where the frame's clipping cannot be replayed.
+void clip_vertices(Json& j, const Frame& f, uint32_t triangle) {
+  ClipRecord made;
+  j.key("clipVertices");
+  if (!replay_clipping(f, made)) {
+    j.null();
+    return;
+  }
+  j.array();
+  for (const ClipVertex& c : made.vertices) {
+    if (c.triangle != triangle) continue;
+    j.object().key("vertex").integer(c.vertex).key("from").integer(c.in).key("to").integer(c.out);
+    j.key("plane").text(kPlanes[c.plane]).key("t").number(c.t).end();
+  }
+  j.end();
+}
+
 void corners(Json& j, const Frame& f, const Test& t) {
   const uint32_t V = f.list->vertexCount();
   bool clipped = false;
@@ -232,6 +278,75 @@ void corners(Json& j, const Frame& f, const Test& t) {
     j.end();
   }
   j.end().key("clipped").boolean(clipped);
+  if (clipped) clip_vertices(j, f, f.drawIds[t.draw]);
+}
+
+// ---- the stream table ----------------------------------------------------------
+
+// Its columns: the list as assembled, then the stages that write vertex streams
+// (the raster writes none). The object and world columns are the render thread's
+// to fill (worker/inspect-frame.ts): the frame no longer holds them.
+enum Column { kList, kObject, kWorld, kView, kScreen, kColumns };
+const char* const kColumnNames[] = {"list", "object", "world", "view", "screen"};
+
+// A row of the table: `cell` writes the entry of column c, or null.
+template <class Cell>
+void table_row(Json& j, const char* stream, Cell cell) {
+  j.key(stream).array();
+  for (int c = 0; c < kColumns; ++c) cell(c);
+  j.end();
+}
+
+// The entries vertex v holds in each vertex stream the frame carries: the list's
+// own, then after the view stage the frame's (which the screen stage leaves as they
+// are); a vertex clipping made has them only after the screen stage.
+void vertex_stream_rows(Json& j, const Frame& f, uint32_t v, bool made) {
+  const size_t V = f.list->vertexCount();
+  for (const VertexStream& s : kVertexStreams) {
+    const Stream<float>& frame = f.*s.frame;
+    const Stream<float>& list = f.list->*s.list;
+    if (frame.empty()) continue;
+    const bool listed = !made && list.size() >= s.width * V;
+    table_row(j, s.name, [&](int c) {
+      if (c == kList && listed) j.numbers(list.data() + s.width * v, int(s.width));
+      else if (c == kScreen || (c == kView && !made)) j.numbers(frame.data() + s.width * v, int(s.width));
+      else j.null();
+    });
+  }
+}
+
+// The screen stage's own streams, which exist only after it.
+void screen_stream_rows(Json& j, const Frame& f, uint32_t v, bool made) {
+  const auto screen_only = [&](const char* stream, auto entry) {
+    table_row(j, stream, [&](int c) {
+      if (c == kScreen) entry();
+      else j.null();
+    });
+  };
+  screen_only("screenXY", [&] { j.array().integer(f.screenXY[2 * v]).integer(f.screenXY[2 * v + 1]).end(); });
+  screen_only("screenZ", [&] { j.array().number(f.screenZ[v]).end(); });
+  screen_only("screenInvW", [&] { j.array().number(f.screenInvW[v]).end(); });
+  screen_only("outcodes", [&] {
+    if (made || !has_outcodes(f)) j.null();
+    else outcodes(j, f.outcodes[v]);
+  });
+}
+
+// The winner's corners, stream by stream, after each stage: the data flow of the
+// pipeline at one vertex.
+void stream_table(Json& j, const Frame& f, const Test& t) {
+  j.key("streamTable").object().key("columns").array();
+  for (const char* name : kColumnNames) j.text(name);
+  j.end().key("corners").array();
+  for (int i = 0; i < 3; ++i) {
+    const uint32_t v = t.v[i];
+    const bool made = v >= f.list->vertexCount();
+    j.object().key("vertex").integer(v).key("rows").object();
+    vertex_stream_rows(j, f, v, made);
+    screen_stream_rows(j, f, v, made);
+    j.end().end();
+  }
+  j.end().end();
 }
 
 // ---- interpolation and shading -------------------------------------------------
@@ -365,6 +480,7 @@ void winner_story(Json& j, const Frame& f, const Test& t, int pixel) {
   edges(j, t);
   j.end();
   corners(j, f, t);
+  stream_table(j, f, t);
   const glm::vec3 b = barycentrics(t);
   raster::Perspective persp;
   persp.load(f, t.v);

@@ -16,6 +16,7 @@
 
 #include "core/simd.h"
 
+#include "pipeline/inspect.h"
 #include "pipeline/raster/raster.h"
 #include "pipeline/stages.h"
 #include "scene/scene.h"
@@ -219,7 +220,10 @@ uint32_t make_vertex(Frame& f, uint32_t in, uint32_t out, double t, const glm::d
 // make the very same vertex. It is put exactly on the plane: the blend leaves it a
 // rounding error to either side, which would put its depth a hair outside 0..1
 // (near and far) or its x, y outside the guard band.
-Corner crossing(Frame& f, const Corner& in, const Corner& out, int p, double g) {
+//
+// `made` is null but when the pixel inspector runs the stage (inspect.h): then each
+// new vertex is noted there with its two corners, its plane and its t.
+Corner crossing(Frame& f, const Corner& in, const Corner& out, int p, double g, ClipRecord* made) {
   const double din = distance(in.c, p, g), dout = distance(out.c, p, g);
   const double t = din / (din - dout);
   glm::dvec4 c = in.c + t * (out.c - in.c);
@@ -231,13 +235,15 @@ Corner crossing(Frame& f, const Corner& in, const Corner& out, int p, double g) 
     case kBottom: c.y = -g * c.w; break;
     default: c.y = g * c.w; break;
   }
-  return {make_vertex(f, in.v, out.v, t, c), c};
+  const uint32_t v = make_vertex(f, in.v, out.v, t, c);
+  if (made) made->vertices.push_back({v, in.v, out.v, made->triangle, uint32_t(p), t});
+  return {v, c};
 }
 
 constexpr int kMaxPolygon = 3 + kPlaneCount;  // each plane adds at most one vertex
 
 // Sutherland-Hodgman: clips the polygon to each plane in `planes`; returns its size.
-int clip_polygon(Frame& f, Corner* poly, int n, uint32_t planes, double guard) {
+int clip_polygon(Frame& f, Corner* poly, int n, uint32_t planes, double guard, ClipRecord* made) {
   Corner out[kMaxPolygon];
   for (int p = 0; p < kPlaneCount && n > 0; ++p) {
     if (!(planes & (1u << p))) continue;
@@ -247,7 +253,7 @@ int clip_polygon(Frame& f, Corner* poly, int n, uint32_t planes, double guard) {
       const Corner &a = poly[i], &b = poly[(i + 1) % n];
       const bool aIn = distance(a.c, p, g) >= 0, bIn = distance(b.c, p, g) >= 0;
       if (aIn) out[m++] = a;
-      if (aIn != bIn) out[m++] = aIn ? crossing(f, a, b, p, g) : crossing(f, b, a, p, g);
+      if (aIn != bIn) out[m++] = aIn ? crossing(f, a, b, p, g, made) : crossing(f, b, a, p, g, made);
     }
     std::copy(out, out + m, poly);
     n = m;
@@ -290,7 +296,7 @@ class DrawList {
 // out again from the view positions: such a vertex may lie 10^7 pixels off screen,
 // where the float product already rounds to a pixel or more, and an edge through it
 // would come on screen moved by as much.
-void clip_triangles(Frame& f, const glm::dmat4& proj, float guard) {
+void clip_triangles(Frame& f, const glm::dmat4& proj, float guard, ClipRecord* made) {
   const uint32_t* idx = f.list->indices.data();
   const uint16_t* code = f.outcodes.data();
   DrawList draw(f);
@@ -305,20 +311,28 @@ void clip_triangles(Frame& f, const glm::dmat4& proj, float guard) {
     }
     Corner poly[kMaxPolygon];  // f.position grows as clipping makes vertices: read it afresh
     for (int i = 0; i < 3; ++i) poly[i] = {v[i], proj * glm::dvec4(glm::make_vec3(&f.position[3 * v[i]]), 1.0)};
-    const int n = clip_polygon(f, poly, 3, crossing, guard);
+    if (made) made->triangle = t;
+    const int n = clip_polygon(f, poly, 3, crossing, guard, made);
     for (int i = 1; i + 1 < n; ++i) draw.emit(poly[0].v, poly[i].v, poly[i + 1].v, t);  // a fan
   }
 }
 
-}  // namespace
-
-void stage_screen(Frame& f) {
+void project_and_clip(Frame& f, ClipRecord* made) {
   const float W = float(f.target.width), H = float(f.target.height);
   // The guard band as a multiple of w: screen x stays within W/2 + guard * W/2.
   const float guard = float(kGuardBandPixels) / std::max(W, H);
   list_to_screen(f, guard);
-  clip_triangles(f, glm::dmat4(f.projMatrix), guard);
+  clip_triangles(f, glm::dmat4(f.projMatrix), guard, made);
   f.trianglesDrawn = uint32_t(f.drawIds.size());
+}
+
+}  // namespace
+
+void stage_screen(Frame& f) { project_and_clip(f, nullptr); }
+
+void stage_screen_recording(Frame& f, ClipRecord& made) {
+  made.vertices.clear();
+  project_and_clip(f, &made);
 }
 
 }  // namespace easel

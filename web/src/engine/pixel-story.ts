@@ -1,6 +1,7 @@
 // What the pixel inspector tells of one pixel (docs/design.md, The pixel inspector):
 // the module's answer (wasm/src/pipeline/inspect.cpp), with each corner's object-
-// and world-space position added by the render thread (worker/inspect-frame.ts).
+// and world-space position, and the stream table's object and world columns, added
+// by the render thread (worker/inspect-frame.ts).
 // Every number is the pipeline's own: floats written so that they read back as the
 // very value the frame held, fixed point as its integers.
 import type { StageName } from './core';
@@ -46,6 +47,36 @@ export interface CornerStory {
   screen: { fixed: Vec; pixels: Vec; depth: number; invW: number };
   /** The clip planes it lies outside; null for a vertex clipping made. */
   outcodes: string[] | null;
+}
+
+/** A vertex clipping made: from + t (to - from) in every stream, on the clip plane,
+ * with `from` the corner inside it. */
+export interface ClipVertexStory {
+  vertex: number;
+  from: number;
+  to: number;
+  plane: 'near' | 'far' | 'left' | 'right' | 'bottom' | 'top';
+  t: number;
+}
+
+/** Where the table's columns come from: the list as assembled, then the stages that write vertex streams. */
+export const STREAM_TABLE_COLUMNS = ['list', 'object', 'world', 'view', 'screen'] as const;
+export type StreamTableColumn = (typeof STREAM_TABLE_COLUMNS)[number];
+
+/** One corner's stream entries, a row per stream the frame carries, a cell per column:
+ * the entry after that stage, null where the vertex or the stream does not hold one
+ * yet (a vertex clipping made exists only after the screen stage). Outcodes are plane names. */
+export interface StreamTableCorner {
+  vertex: number;
+  rows: Record<string, (Vec | string[] | null)[]>;
+}
+
+/** The data flow of the pipeline at the winner's corners (the paper's Figure 2 at one vertex). */
+export interface StreamTable {
+  columns: StreamTableColumn[];
+  /** The stage columns that ran the student's code. */
+  student: StageName[];
+  corners: StreamTableCorner[];
 }
 
 export interface LightStory {
@@ -109,6 +140,11 @@ export interface PixelStory {
   edges?: { twiceArea: number; winding: string; edges: EdgeStory[] };
   corners?: CornerStory[];
   clipped?: boolean;
+  /** Where clipped: every vertex clipping made for the winner's list triangle, in the
+   * order made; null when the frame's screen stage was a student's (its t is not known). */
+  clipVertices?: ClipVertexStory[] | null;
+  /** The winner's corners stream by stream, after each stage. */
+  streamTable?: StreamTable;
   interpolation?: { screen: Vec; perspective: Vec; depth: number; zbuffer: number | null; invW: number };
   shading?: ShadingStory;
   /** The render thread's time for the inspection, in ms. */

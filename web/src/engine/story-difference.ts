@@ -10,10 +10,24 @@ function pipelineOrder(story: PixelStory): [string, StageName][] {
   const each = (field: string, stage: StageName): [string, StageName][] =>
     corners.map((i) => [`corners.${i}.${field}`, stage]);
   const shading = Object.keys(story.shading ?? {}).filter((k) => k !== 'cornerColors' && k !== 'faceColor');
+  // The stream table's column of a stage, corner by corner: the streams the corners do not show (normal, uv, …).
+  const table = story.streamTable;
+  const column = (stage: StageName): [string, StageName][] =>
+    table
+      ? table.corners.flatMap((corner, i) =>
+          Object.keys(corner.rows).map((name): [string, StageName] => [
+            `streamTable.corners.${i}.rows.${name}.${(table.columns as string[]).indexOf(stage)}`,
+            stage,
+          ]),
+        )
+      : [];
   return [
     ...each('object', 'object'),
+    ...column('object'),
     ...each('world', 'world'),
+    ...column('world'),
     ...each('view', 'view'),
+    ...column('view'),
     ...corners.map((i): [string, StageName] => [`shading.cornerColors.${i}`, 'view']), // Gouraud lights per vertex
     ['shading.faceColor', 'view'],
     ...each('clip', 'screen'),
@@ -21,6 +35,8 @@ function pipelineOrder(story: PixelStory): [string, StageName][] {
     ...each('screen.depth', 'screen'),
     ...each('screen.invW', 'screen'),
     ...each('outcodes', 'screen'),
+    ['clipVertices', 'screen'],
+    ...column('screen'),
     ['coverage.candidates', 'raster'],
     ['edges', 'raster'],
     ...['screen', 'perspective', 'depth', 'zbuffer', 'invW'].map((k): [string, StageName] => [

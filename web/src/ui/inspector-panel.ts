@@ -1,8 +1,17 @@
 // The pixel inspector's panel: a pixel's story (engine/pixel-story.ts) as tables,
 // under the very field names window.easel.inspect() answers with. Numbers are
 // right-aligned in monospace with their units: vectors to 4 decimals, depths to 7
-// (a float's worth near 1), fixed point as its integers and in 1/256 pixel steps.
-import type { CornerStory, PixelStory, ShadingStory, Vec } from '../engine/pixel-story';
+// (a float's worth near 1), fixed point as its integers and in 1/256 pixel steps,
+// clipping's t to 6. The stream table shows one corner at a time, a column per stage.
+import type {
+  ClipVertexStory,
+  CornerStory,
+  PixelStory,
+  ShadingStory,
+  StreamTable,
+  StreamTableCorner,
+  Vec,
+} from '../engine/pixel-story';
 import { h } from './dom';
 
 type Cell = string | Node;
@@ -116,7 +125,13 @@ function edges(story: PixelStory): HTMLElement | null {
   return section('edges', edgeTable);
 }
 
-function corner(c: CornerStory, i: number): HTMLElement {
+/** The vertices clipping made, by number. */
+const clipMade = (story: PixelStory) => new Map((story.clipVertices ?? []).map((m) => [m.vertex, m]));
+
+/** How clipping made a vertex: from + t (to - from), on its plane. */
+const madeAs = (m: ClipVertexStory) => `${m.plane}, t ${fixed(m.t, 6)} on ${m.from}→${m.to}`;
+
+function corner(c: CornerStory, i: number, made?: ClipVertexStory): HTMLElement {
   const s = c.screen;
   const at = `corners.${i}`;
   const rows: Row[] = [
@@ -130,8 +145,159 @@ function corner(c: CornerStory, i: number): HTMLElement {
     ['invW', [fixed(s.invW, 6)], '', `${at}.screen.invW`],
     ['outcodes', [c.outcodes === null ? 'made by clipping' : c.outcodes.join(', ') || 'inside'], '', `${at}.outcodes`],
   ];
-  const title = `corner ${i} · vertex ${c.vertex}${c.madeByClipping ? ' (made by clipping)' : ''}`;
+  const how = made ? `: ${madeAs(made)}` : '';
+  const title = `corner ${i} · vertex ${c.vertex}${c.madeByClipping ? ` (made by clipping${how})` : ''}`;
   return h('div', { class: 'corner' }, h('h4', {}, title), table(rows, ['x', 'y', 'z', 'w']));
+}
+
+/** Every vertex clipping made for the winner's triangle, with its t. */
+function clipVertices(story: PixelStory): HTMLElement | null {
+  const made = story.clipVertices;
+  if (made === undefined) return null;
+  if (made === null)
+    return h('p', { class: 'note', 'data-path': 'clipVertices' }, 'clipVertices: not known (a student screen stage)');
+  const list = h(
+    'table',
+    { class: 'clip-vertices', 'data-path': 'clipVertices' },
+    h('thead', {}, h('tr', {}, ...['vertex', 'from', 'to', 'plane', 't'].map((x) => h('th', {}, x)))),
+    h(
+      'tbody',
+      {},
+      ...made.map((m) =>
+        h(
+          'tr',
+          {},
+          ...[m.vertex, m.from, m.to].map((v) => h('td', { class: 'num' }, String(v))),
+          h('td', {}, m.plane),
+          h('td', { class: 'num' }, fixed(m.t, 6)),
+        ),
+      ),
+    ),
+  );
+  return h('div', {}, h('h4', {}, 'clipVertices · vertex = from + t (to − from)'), list);
+}
+
+function corners(story: PixelStory): HTMLElement | null {
+  if (!story.corners) return null;
+  const made = clipMade(story);
+  return section(
+    `corners${story.clipped ? ' · clipped' : ''}`,
+    clipVertices(story),
+    ...story.corners.map((c, i) => corner(c, i, made.get(c.vertex))),
+  );
+}
+
+// ---- the stream table -----------------------------------------------------------
+
+/** Each stream's components, and the digits its entries are shown with. */
+const STREAM_LOOK: Record<string, { parts: string[]; cell: (v: number) => string }> = {
+  position: { parts: ['x', 'y', 'z'], cell: (v) => fixed(v, 4) },
+  normal: { parts: ['x', 'y', 'z'], cell: (v) => fixed(v, 4) },
+  color: { parts: ['r', 'g', 'b'], cell: (v) => fixed(v, 4) },
+  uv: { parts: ['u', 'v'], cell: (v) => fixed(v, 4) },
+  tangent: { parts: ['x', 'y', 'z'], cell: (v) => fixed(v, 4) },
+  screenXY: { parts: ['x', 'y'], cell: String },
+  screenZ: { parts: [''], cell: depth },
+  screenInvW: { parts: [''], cell: (v) => fixed(v, 6) },
+};
+
+type StreamCells = StreamTableCorner['rows'][string];
+
+/** Component p of a row's entry in column k, and its shade: ' none' where there is no
+ * entry, ' same' where it is the entry before it (the stage left it as it found it).
+ * A row without a look holds plane names (the outcodes). */
+function streamCell(cells: StreamCells, k: number, p: number, look?: (typeof STREAM_LOOK)[string]) {
+  const cell = cells[k];
+  if (!cell) return { text: '—', shade: ' none' };
+  const before = cells
+    .slice(0, k)
+    .filter((x) => x !== null)
+    .at(-1);
+  const same = !!before && (look ? before[p] === cell[p] : before.join() === cell.join());
+  const text = look ? look.cell(cell[p] as number) : cell.join(', ') || 'inside';
+  return { text, shade: same ? ' same' : '' };
+}
+
+/** One corner's streams after each stage: a row per component, a column per stage; an
+ * entry its stage left as it found it is dimmed, a column of the student's code marked. */
+function streamRows(table: StreamTable, c: StreamTableCorner, i: number, made?: ClipVertexStory): HTMLElement {
+  const student = table.columns.map((col) => (table.student as string[]).includes(col));
+  const head = h(
+    'tr',
+    {},
+    h('th', { colspan: 2 }),
+    ...table.columns.map((col, k) =>
+      h('th', { class: `num${student[k] ? ' student' : ''}` }, student[k] ? `${col} · yours` : col),
+    ),
+  );
+  const body = Object.entries(c.rows).flatMap(([name, cells]) => {
+    const path = `streamTable.corners.${i}.rows.${name}`;
+    const look = STREAM_LOOK[name];
+    const parts = look?.parts ?? [''];
+    return parts.map((part, p) =>
+      h(
+        'tr',
+        { 'data-path': p === 0 ? path : undefined },
+        p === 0 ? h('th', { scope: 'row', rowspan: parts.length }, name) : null,
+        h('th', { class: 'part' }, part),
+        ...cells.map((_, k) => {
+          const { text, shade } = streamCell(cells, k, p, look);
+          const kind = look ? 'num' : 'text';
+          return h(
+            'td',
+            { class: `${kind}${shade}${student[k] ? ' student' : ''}`, 'data-path': `${path}.${k}` },
+            text,
+          );
+        }),
+      ),
+    );
+  });
+  return h(
+    'div',
+    { class: 'stream-table', 'data-corner': String(i) },
+    h('table', {}, h('thead', {}, head), h('tbody', {}, ...body)),
+    made
+      ? h(
+          'p',
+          { class: 'note' },
+          `Vertex ${c.vertex} is made by clipping (${madeAs(made)}): it exists only after the screen stage.`,
+        )
+      : null,
+  );
+}
+
+/** The corner whose streams are shown; it stays chosen from pixel to pixel. */
+let chosenCorner = 0;
+
+/** The stream table of the winner's corners, one shown at a time, chosen by its buttons. */
+function streamTable(story: PixelStory): HTMLElement | null {
+  const table = story.streamTable;
+  if (!table) return null;
+  const made = clipMade(story);
+  const tables = table.corners.map((c, i) => streamRows(table, c, i, made.get(c.vertex)));
+  const buttons = table.corners.map((c, i) =>
+    h('button', { type: 'button', class: 'corner-choice' }, `${i} · vertex ${c.vertex}`),
+  );
+  const choose = (chosen: number) => {
+    chosenCorner = chosen;
+    for (const [i, t] of tables.entries()) {
+      t.hidden = i !== chosen;
+      buttons[i].setAttribute('aria-pressed', String(i === chosen));
+    }
+  };
+  for (const [i, b] of buttons.entries()) b.addEventListener('click', () => choose(i));
+  choose(chosenCorner);
+  const marked = table.student.length ? ` Your code ran in ${table.student.join(', ')}: marked.` : '';
+  return section(
+    'stream table',
+    h('div', { class: 'corner-chooser', role: 'group', 'aria-label': 'Corner' }, h('span', {}, 'corner'), ...buttons),
+    ...tables,
+    h(
+      'p',
+      { class: 'note' },
+      `Each stream's entries after each stage, dimmed where the stage left them as they were; screenXY in 1/256 px.${marked}`,
+    ),
+  );
 }
 
 function interpolation(story: PixelStory): HTMLElement | null {
@@ -206,9 +372,6 @@ function shading(s: ShadingStory | undefined): HTMLElement | null {
 }
 
 function storyBody(story: PixelStory): HTMLElement {
-  const corners = story.corners
-    ? section(`corners${story.clipped ? ' · clipped' : ''}`, ...story.corners.map((c, i) => corner(c, i)))
-    : null;
   return h(
     'div',
     { class: 'story' },
@@ -224,7 +387,8 @@ function storyBody(story: PixelStory): HTMLElement {
     edges(story),
     interpolation(story),
     shading(story.shading),
-    corners,
+    corners(story),
+    streamTable(story),
   );
 }
 
