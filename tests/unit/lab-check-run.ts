@@ -11,12 +11,14 @@ import { LAB_CHECKS } from '../../web/src/labs/checks';
 import { modelBytes } from './model-files';
 import { root } from './module';
 
-const dataLoader: ModuleLoader = {
+/** Loads a stage's source as the check thread does, through a data: URL. */
+export const dataLoader: ModuleLoader = {
   url: (text) => `data:text/javascript;base64,${Buffer.from(text).toString('base64')}`,
   import: (url) => import(/* @vite-ignore */ url),
   revoke: () => {},
 };
-const HELPERS = fs.readFileSync(path.join(root, 'web/src/panel/starters/helpers.js'), 'utf8');
+/** The starters' helpers module, which every stage may import. */
+export const HELPERS = fs.readFileSync(path.join(root, 'web/src/panel/starters/helpers.js'), 'utf8');
 
 /** The lab's checks (all, or those named) on the source, which must load. */
 export async function checkLab(core: EaselCore, lab: number, source: string, only?: string[]): Promise<CheckResult[]> {

@@ -3,11 +3,13 @@
 // thread has (engine/page/watchdog.ts). A check whose frame goes quiet for longer than
 // a frame may take, or code whose top level never returns, ran away: the thread
 // is stopped, that check fails saying so, and a new thread goes on with the next.
-// Whatever the code does, check() resolves with one result per check.
+// Whatever the code does, check() resolves with one result per check. inspect()
+// runs one check again, watched the same way, for a pixel's story in its picture.
 import { STAGES } from '../engine/core';
 import type { CheckResult } from './lab-check';
+import type { PixelStory } from '../engine/pixel-story';
 import { RUNAWAY_MS, Watchdog, type WatchInputs } from '../engine/page/watchdog';
-import type { FromCheckThread, LabCode, ToCheckThread } from './check-protocol';
+import type { FromCheckThread, LabCode, PixelInCheck, ToCheckThread } from './check-protocol';
 import { LAB_CHECKS } from './checks';
 
 const WATCH_INTERVAL_MS = 50;
@@ -15,6 +17,8 @@ const START_TIMEOUT_MS = 30_000;
 
 type Outcome =
   | { kind: 'done'; results: CheckResult[] }
+  | { kind: 'inspected'; story: PixelStory }
+  | { kind: 'inspect-failed'; message: string }
   // The thread was stopped in check `check` (or while loading a stage's code), for `why`.
   | { kind: 'stopped'; check: number; why: string; loading: boolean; ms: number }
   | { kind: 'load-error'; stage: string; message: string };
@@ -32,6 +36,13 @@ export class LabChecker {
     return run;
   }
 
+  /** The story of a pixel in a check's picture, as the check drew it with `code` (the code it ran with). */
+  inspect(lab: number, code: LabCode, at: PixelInCheck): Promise<PixelStory> {
+    const run = this.queue.then(() => this.inspectOnce(lab, code, at));
+    this.queue = run.catch(() => {});
+    return run;
+  }
+
   /** Ends the check thread (a new one starts with the next check). */
   stop(): void {
     this.thread?.worker.terminate();
@@ -43,7 +54,7 @@ export class LabChecker {
     if (!checks) throw new Error(`there is no lab ${lab}`);
     const results: CheckResult[] = [];
     while (results.length < checks.length) {
-      const outcome = await this.run(lab, code, results.length);
+      const outcome = await this.run(lab, { type: 'check', lab, code, from: results.length }, results.length);
       if (outcome.kind === 'done') {
         results.push(...outcome.results);
         break;
@@ -60,6 +71,7 @@ export class LabChecker {
           numbers: {},
         }));
       }
+      if (outcome.kind !== 'stopped') throw new Error('the check thread answered out of turn');
       this.stop();
       // Code that never loads cannot be checked at all; otherwise the next check goes on.
       const failed = outcome.loading ? checks.slice(results.length) : [checks[outcome.check]];
@@ -78,6 +90,23 @@ export class LabChecker {
     return results;
   }
 
+  private async inspectOnce(lab: number, code: LabCode, at: PixelInCheck): Promise<PixelStory> {
+    const outcome = await this.run(lab, { type: 'inspect', lab, code, at }, at.check);
+    switch (outcome.kind) {
+      case 'inspected':
+        return outcome.story;
+      case 'inspect-failed':
+        throw new Error(outcome.message);
+      case 'load-error':
+        throw new Error(`inspect: your ${outcome.stage} stage did not load: ${outcome.message}`);
+      case 'stopped':
+        this.stop();
+        throw new Error(`inspect: ${outcome.why}`);
+      default:
+        throw new Error('inspect: the check thread answered out of turn');
+    }
+  }
+
   private start(): { worker: Worker; ready: Promise<void> } {
     const worker = new Worker(new URL('./check-worker.ts', import.meta.url), { type: 'module', name: 'checks' });
     const ready = new Promise<void>((resolve, reject) => {
@@ -94,8 +123,8 @@ export class LabChecker {
     return { worker, ready };
   }
 
-  /** One run of the thread, from check `from` on, watched. */
-  private async run(lab: number, code: LabCode, from: number): Promise<Outcome> {
+  /** One run of the thread (checks from check `from` on, or one inspection of check `from`), watched. */
+  private async run(lab: number, message: ToCheckThread, from: number): Promise<Outcome> {
     if (!this.thread) this.thread = this.start();
     const { worker, ready } = this.thread;
     try {
@@ -171,6 +200,12 @@ export class LabChecker {
           case 'done':
             finish({ kind: 'done', results: data.results });
             break;
+          case 'inspected':
+            finish({ kind: 'inspected', story: data.story });
+            break;
+          case 'inspect-failed':
+            finish({ kind: 'inspect-failed', message: data.message });
+            break;
           case 'load-error':
             finish({ kind: 'load-error', stage: data.stage, message: locatedText(data.error) });
             break;
@@ -179,7 +214,7 @@ export class LabChecker {
             break;
         }
       };
-      worker.postMessage({ type: 'check', lab, code, from } satisfies ToCheckThread);
+      worker.postMessage(message);
     });
   }
 }

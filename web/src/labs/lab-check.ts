@@ -19,6 +19,17 @@ export interface Picture {
   /** Differing pixels in red on the dimmed reference. */
   diff: Uint8ClampedArray;
   differing: number;
+  /** Which of the check's frames drew the two pictures, for the pixel inspector
+   * (check-inspect.ts); absent when the pictures are not two frames' colours. */
+  frames?: PictureFrames;
+}
+
+/** The frames behind a picture, numbered from the check's first. */
+export interface PictureFrames {
+  yours: number;
+  reference: number;
+  /** Why the inspector cannot tell these frames' pixels (a wireframe, say); absent when it can. */
+  refused?: string;
 }
 
 export interface CheckResult {

@@ -36,6 +36,10 @@ export interface LabPageControls {
   camera(): CameraOptions;
   /** The story of pixel (x, y) of the picture shown (the pixel inspector, as window.easel.inspect). */
   inspect(x: number, y: number): Promise<PixelStory>;
+  /** The story of pixel (x, y) of check `id`'s picture, in the frame the check drew (its scene,
+   * options and size, the student's stages as it ran them), beside the reference's: as a click
+   * on that picture shows it. From the checks' last run. */
+  inspectCheck(id: string, x: number, y: number): Promise<PixelStory>;
 }
 
 export interface EaselLabs {

@@ -3,7 +3,8 @@
 // lab's own scene, animated in the render thread; the stages the lab does not ask
 // for run the reference unless the student switches theirs in. The checks run in
 // a thread of their own (checker.ts), on demand and after every Run that
-// compiled, and what passes is saved beside the code.
+// compiled, and what passes is saved beside the code. A click on a pixel of a
+// check's picture tells its story in the check's frame (check-inspector.ts).
 import type { CheckResult } from '../lab-check';
 import { Presenter } from '../../engine/page/present';
 import { Renderer } from '../../engine/page/renderer';
@@ -27,6 +28,7 @@ import { renderInstructions } from './markdown';
 import { turnByStudent } from './student-orbit';
 import { ShapesInPicture } from './student-shapes';
 import { CheckList } from './results';
+import { CheckInspector, CheckStories } from './check-inspector';
 
 const FIGURES = import.meta.glob('../*/figures/*.svg', { query: '?url', import: 'default', eager: true }) as Record<
   string,
@@ -63,7 +65,13 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
   await showScene(lab.scene, lab.view.camera);
   await renderer.set({ ...SIZE, background: LAB_BACKGROUND, ...lab.view });
 
-  const checks = new CheckList(lab.checks, loadProgress(browserStorage, key), () => void runChecks());
+  const stories = new CheckStories(lab, checker);
+  const checks = new CheckList(
+    lab.checks,
+    loadProgress(browserStorage, key),
+    () => void runChecks(),
+    (at) => checkInspector.open(at),
+  );
   const text = h('article', { class: 'lab-text', id: 'lab-text' });
   text.innerHTML = renderInstructions(lab.instructions, (name) => FIGURES[`../${key}/figures/${name}`]);
   // What the picture shows of the student's own functions, and why not where it does not.
@@ -80,6 +88,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     setContinuous: (on) => renderer.run(on),
   });
   presenter.onPresent(() => inspector.shown());
+  const checkInspector = new CheckInspector(stories, checks, inspector, lab.stages);
   const keys = h('div', { class: 'lab-picture-keys' }, inspector.button);
   const picture = h('div', { class: 'lab-picture' }, frameBar.element, frame, keys, note);
   if (lab.drag) turnByStudent(orbit, renderer, lab.drag, say);
@@ -114,6 +123,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
       codeSlot,
     ),
     inspector.panel,
+    checkInspector.panel,
   );
 
   let panel: PanelHandle | null = null;
@@ -126,10 +136,13 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     }
     checks.busy();
     const stages = Object.fromEntries(lab.stages.map((s) => [s, panel!.getCode(s)]));
-    running = checker.check(lab.number, { stages, helpers: panel!.getCode('helpers') });
+    const code = { stages, helpers: panel!.getCode('helpers') };
+    running = checker.check(lab.number, code);
     try {
       const results = await running;
+      stories.ran(code, results);
       checks.results(results);
+      checkInspector.refresh();
       saveProgress(browserStorage, key, progressOf(results));
       return results;
     } catch (error) {
@@ -161,6 +174,7 @@ export async function mountLab(root: HTMLElement, lab: BuiltLab, checker: LabChe
     check: runChecks,
     camera: () => orbit.camera(),
     inspect: (x, y) => renderer.inspect(x, y),
+    inspectCheck: (id, x, y) => stories.inspect(id, x, y),
   };
 }
 
