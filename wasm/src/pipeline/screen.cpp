@@ -18,6 +18,7 @@
 
 #include "pipeline/inspect.h"
 #include "pipeline/raster/raster.h"
+#include "pipeline/runs.h"
 #include "pipeline/stages.h"
 #include "scene/scene.h"
 
@@ -157,7 +158,8 @@ inline void store_codes(uint16_t* codes, uint32_t v, i4 code) {
   for (int k = 0; k < 4; ++k) codes[v + k] = uint16_t(code[k]);
 }
 
-// Projects the list's vertices, four at a time, sizes the screen streams to them
+// Projects the list's vertices, four at a time and in runs on the frame's threads
+// (runs.h), sizes the screen streams to them
 // and fills them, with each vertex's outcode for the triangles that share it;
 // clipping appends.
 void list_to_screen(Frame& f, float guard) {
@@ -171,7 +173,7 @@ void list_to_screen(Frame& f, float guard) {
   const Projection<float> one(f.projMatrix);
   const float* position = f.position.data();
   uint16_t* codes = f.outcodes.data();
-  for_vertices(0, V, [=](auto lanes, uint32_t v) {
+  for_vertices_in_runs(f, 0, V, [=](auto lanes, uint32_t v) {
     using T = decltype(lanes);
     Clip<T> c;
     if constexpr (std::is_same_v<T, f4>) c = four(load3<T>(position, v));
