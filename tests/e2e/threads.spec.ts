@@ -1,8 +1,9 @@
 // The raster stage on several threads, end to end in Chromium: where the page is
 // cross-origin isolated it draws on every core (at most 8) in bands of rows, each
 // frame the same to the bit as on one thread, in every shading mode, debug view and
-// raster variant; set({ threads }) pins the count and refuses one the page cannot
-// have, saying why; the frame bar says how many drew. Without isolation there is one.
+// raster variant; set({ threads }) and the settings panel pin the count, and set()
+// refuses one the page cannot have, saying why; the frame bar says how many drew.
+// Without isolation there is one. The panel's switch picks the depth form too.
 import type { Page } from '@playwright/test';
 import { expect, openEasel, test } from './fixtures';
 
@@ -106,6 +107,38 @@ test.describe('threads, on the cross-origin isolated page', () => {
   });
 });
 
+test('the settings panel picks the threads and the depth form, and shows what set() picked', async ({ page }) => {
+  await openEasel(page);
+  const most = await page.evaluate(() => window.easel.availableThreads());
+  test.skip(most < 2, 'this machine has one core');
+  const depthForm = () =>
+    page.evaluate(async () => {
+      const easel = window.easel;
+      await easel.load('sphere');
+      await easel.frame();
+      const { width, height } = await easel.pixels();
+      return (await easel.inspect(Math.floor(width / 2), Math.floor(height / 2))).depthForm;
+    });
+  const threads = () => page.evaluate(() => window.easel.frame().then(() => window.easel.stats().threads));
+  await expect(page.locator('#threads')).toHaveValue(String(most));
+  await expect(page.locator('#reversed')).toBeChecked();
+  expect(await depthForm()).toBe('reversed');
+
+  await page.locator('#threads').selectOption('1');
+  expect(await threads()).toBe(1);
+  await page.locator('label[for="reversed"]').click();
+  await expect(page.locator('#reversed')).not.toBeChecked();
+  expect(await depthForm()).toBe('standard');
+
+  // set() moves the panel's controls with it; without a z-buffer the depth form is moot.
+  await page.evaluate((n) => window.easel.set({ threads: n, depth: 'reversed' }), most);
+  await expect(page.locator('#threads')).toHaveValue(String(most));
+  await expect(page.locator('#reversed')).toBeChecked();
+  expect(await threads()).toBe(most);
+  await page.evaluate(() => window.easel.set({ zbuffer: false }));
+  await expect(page.locator('#reversed')).toBeDisabled();
+});
+
 test('without cross-origin isolation the page draws on one thread and says so when asked for more', async ({
   page,
   staticURL,
@@ -125,5 +158,7 @@ test('without cross-origin isolation the page draws on one thread and says so wh
   expect(message).toBe('set: threads: 2 is more than 1 (the page is not cross-origin isolated, so it draws on one)');
   const frame = await drawn(page, { shading: 'phong' });
   expect(frame.threads).toBe(1);
+  await expect(page.locator('#threads')).toBeDisabled();
+  await expect(page.getByText('One thread: the page is not cross-origin isolated')).toBeVisible();
   expect(pageErrors).toEqual([]);
 });

@@ -40,7 +40,9 @@ export class Demo {
       shading: 'gouraud',
       raster: rasters.includes('halfspace') ? 'halfspace' : (rasters[0] ?? 'halfspace'),
       zbuffer: true,
+      reversed: true, // the render thread's default (render-loop.ts, look.depth)
       cull: true,
+      threads: info.threads, // every core (requests.ts)
       debug: 'none',
       size: `${info.width}x${info.height}`,
       continuous: true,
@@ -51,7 +53,7 @@ export class Demo {
       ...info.models.map((m) => ({ name: m.name, triangles: m.triangles, group: 'Models' as const })),
     ];
     this.modelNames = models.map((m) => m.name);
-    this.settings = new SettingsPanel(models, rasters, info.path, {
+    this.settings = new SettingsPanel(models, rasters, info.path, info.threads, {
       model: (name) => void this.load(name).catch(() => {}),
       file: (file) => void this.loadFile(file).catch(() => {}),
       change: (change) => this.change(change),
@@ -146,6 +148,8 @@ export class Demo {
     if (options.raster !== undefined) panel.raster = this.state.raster = options.raster;
     if (options.zbuffer !== undefined) panel.zbuffer = this.state.zbuffer = options.zbuffer;
     if (options.cull !== undefined) panel.cull = this.state.cull = options.cull;
+    if (options.depth !== undefined) panel.reversed = this.state.reversed = options.depth === 'reversed';
+    if (options.threads !== undefined) panel.threads = this.state.threads = options.threads;
     if (options.debug !== undefined) panel.debug = this.state.debug = options.debug;
     if (options.width !== undefined || options.height !== undefined) {
       // An explicit size ends "fit window".
@@ -160,10 +164,10 @@ export class Demo {
   /** A way back to what the page shows now: the model (if it has a name) and the
    * panel's choices. The Benchmarks view's live run changes both. */
   restorer(): () => Promise<void> {
-    const { model, shading, raster, zbuffer, cull, debug, size } = this.state;
+    const { model, shading, raster, zbuffer, reversed, cull, threads, debug, size } = this.state;
     return async () => {
       if (this.modelNames.includes(model)) await this.load(model).catch(() => {});
-      this.change({ shading, raster, zbuffer, cull, debug, size });
+      this.change({ shading, raster, zbuffer, reversed, cull, threads, debug, size });
     };
   }
 
@@ -183,8 +187,9 @@ export class Demo {
         void this.set({ width, height });
       }
     }
-    const { shading, raster, zbuffer, cull, debug } = change;
-    const options: Options = { shading, raster, zbuffer, cull, debug };
+    const { shading, raster, zbuffer, cull, threads, debug } = change;
+    const depth = change.reversed === undefined ? undefined : change.reversed ? 'reversed' : 'standard';
+    const options: Options = { shading, raster, zbuffer, depth, cull, threads, debug };
     for (const key of Object.keys(options) as Array<keyof Options>) if (options[key] === undefined) delete options[key];
     if (Object.keys(options).length) void this.set(options);
   }

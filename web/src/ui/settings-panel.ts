@@ -9,7 +9,9 @@ export interface SettingsState {
   shading: Shading;
   raster: string;
   zbuffer: boolean;
+  reversed: boolean; // window depth 1 at the near plane and 0 at the far one (depth: 'reversed')
   cull: boolean;
+  threads: number;
   debug: DebugView;
   size: string; // 'WxH' or 'fit'
   continuous: boolean;
@@ -61,6 +63,7 @@ export class SettingsPanel {
   private readonly sizeSelect: HTMLSelectElement;
   private readonly customSize: HTMLOptionElement;
   private readonly debugSelect: HTMLSelectElement;
+  private readonly threadsSelect: HTMLSelectElement;
   private readonly fileInput: HTMLInputElement;
   private readonly radios = new Map<string, HTMLInputElement[]>();
   private readonly toggles = new Map<string, HTMLInputElement>();
@@ -68,7 +71,7 @@ export class SettingsPanel {
   private zbuffer = true;
   private painter = false;
 
-  constructor(models: SettingsModel[], rasters: string[], path: string, handlers: PanelHandlers) {
+  constructor(models: SettingsModel[], rasters: string[], path: string, threads: number, handlers: PanelHandlers) {
     this.handlers = handlers;
 
     this.modelSelect = h('select', { id: 'model', 'aria-label': 'Model' });
@@ -102,6 +105,17 @@ export class SettingsPanel {
     this.debugSelect = h('select', { id: 'debug', 'aria-label': 'Debug view' });
     for (const d of DEBUG_VIEWS) this.debugSelect.append(h('option', { value: d }, DEBUG_LABELS[d]));
     this.debugSelect.addEventListener('change', () => handlers.change({ debug: this.debugSelect.value as DebugView }));
+
+    // One thread without shared memory: the choice is shown, and why there is none.
+    this.threadsSelect = h('select', { id: 'threads', 'aria-label': 'Threads', disabled: threads < 2 });
+    for (let n = 1; n <= threads; n++)
+      this.threadsSelect.append(h('option', { value: String(n) }, n === 1 ? '1 thread' : `${n} threads`));
+    this.threadsSelect.addEventListener('change', () => handlers.change({ threads: Number(this.threadsSelect.value) }));
+    const threadsNote = h(
+      'div',
+      { class: 'hint', hidden: threads > 1 },
+      'One thread: the page is not cross-origin isolated, so it has no shared memory.',
+    );
 
     this.sizeSelect = h('select', { id: 'size', 'aria-label': 'Canvas size' });
     for (const s of SIZES)
@@ -156,7 +170,10 @@ export class SettingsPanel {
         'Pipeline',
         this.toggle('zbuffer', 'Depth buffer'),
         this.zbufferNote,
+        this.toggle('reversed', 'Reversed depth (1 near, 0 far)'),
         this.toggle('cull', 'Back-face culling'),
+        h('div', { class: 'row' }, this.threadsSelect),
+        threadsNote,
       ),
       section('Debug view', h('div', { class: 'row' }, this.debugSelect)),
       section('Canvas', h('div', { class: 'row' }, this.sizeSelect), this.toggle('continuous', 'Render continuously')),
@@ -192,7 +209,7 @@ export class SettingsPanel {
     }
     if (state.zbuffer !== undefined) this.zbuffer = state.zbuffer;
     if (state.raster !== undefined) this.painter = state.raster === 'canvas2d';
-    for (const key of ['cull', 'continuous'] as const) {
+    for (const key of ['reversed', 'cull', 'continuous'] as const) {
       const value = state[key];
       if (value !== undefined) this.toggles.get(key)!.checked = value;
     }
@@ -201,8 +218,10 @@ export class SettingsPanel {
     const zbuffer = this.toggles.get('zbuffer')!;
     zbuffer.checked = this.zbuffer && !this.painter;
     zbuffer.disabled = this.painter;
+    this.toggles.get('reversed')!.disabled = !zbuffer.checked; // a form of the z-buffer's
     this.zbufferNote.hidden = !this.painter;
     if (state.debug !== undefined) this.debugSelect.value = state.debug;
+    if (state.threads !== undefined) this.threadsSelect.value = String(state.threads);
     if (state.size !== undefined) {
       const known = SIZES.includes(state.size);
       this.customSize.hidden = known;
@@ -241,7 +260,7 @@ export class SettingsPanel {
     return group;
   }
 
-  private toggle(name: 'zbuffer' | 'cull' | 'continuous', label: string): HTMLElement {
+  private toggle(name: 'zbuffer' | 'reversed' | 'cull' | 'continuous', label: string): HTMLElement {
     const input = h('input', { type: 'checkbox', id: name, role: 'switch' });
     input.addEventListener('change', () => this.handlers.change({ [name]: input.checked } as Partial<SettingsState>));
     this.toggles.set(name, input);
