@@ -14,6 +14,7 @@ function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
   const log: string[] = [];
   let raster = '';
   let threads = 1;
+  let drawn = ''; // the raster of the last frame drawn, whose figures stats() gives
   const easel = {
     async load(name: string, options?: { tessellation?: number }) {
       log.push(`load ${name}${options?.tessellation ? ` at ${options.tessellation}` : ''}`);
@@ -23,8 +24,11 @@ function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
       threads = options.threads ?? threads;
       log.push(`set ${options.shading} ${raster}`);
     },
-    async frame() {},
+    async frame() {
+      drawn = raster;
+    },
     async bench(frames: number) {
+      drawn = raster;
       log.push(`bench ${frames}`);
       return { medianMs: 4, p95Ms: 5, fps: 250, stages: { raster: 2 }, frames, renderMs: 3 };
     },
@@ -33,7 +37,7 @@ function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
       trianglesDrawn: 1054,
       heapBytes: 2 ** 26,
       streams: ['position', 'color'],
-      threads,
+      threads: drawn === 'webgl2' ? 1 : threads, // the browser draws that one's raster
     }),
     availableThreads: () => 2,
     async error() {
@@ -41,6 +45,7 @@ function standIn(pictures: Record<string, Uint8ClampedArray> = {}) {
       return { coverage: 0.001, maxDiff: 5, meanDiff: 0.1, psnr: 40, depthOrder: -1 };
     },
     async pixels() {
+      drawn = raster;
       return { width: 2, height: 2, rgba: pictures[raster] };
     },
     camera: () => ({ eye: [0, 0.8, 3], target: [0, 0, 0] }),
@@ -115,13 +120,15 @@ describe('measureRow', () => {
   });
 
   test('draws a row on every thread the page has, and an @n row on n of them, as the exact variant', async () => {
-    const log = standIn();
-    expect(await measureRow(spec({ renderer: 'easel:halfspace' }))).toMatchObject({ threads: 2 });
-    expect(await measureRow(spec({ renderer: 'easel:halfspace@1', load: false }))).toMatchObject({
+    const log = standIn({ halfspace: picture([1, 2, 3]), webgl2: picture([1, 2, 3]) });
+    // The figures against WebGL2 draw a frame of its own after the timed ones: not the one counted.
+    const versus = { versusWebgl2: true };
+    expect(await measureRow(spec({ renderer: 'easel:halfspace', ...versus }))).toMatchObject({ threads: 2 });
+    expect(await measureRow(spec({ renderer: 'easel:halfspace@1', load: false, ...versus }))).toMatchObject({
       renderer: 'easel:halfspace@1',
       threads: 1,
     });
-    expect(log.filter((l) => l.startsWith('set'))).toEqual(['set gouraud halfspace', 'set gouraud halfspace']);
+    expect(log.filter((l) => l.startsWith('set gouraud halfspace'))).toHaveLength(4);
   });
 
   test('loads a teapot of the cost-against-work ladder at its tessellation', async () => {

@@ -167,6 +167,7 @@ export async function measureRow(spec) {
   );
   const timing = await renderer.bench(frames);
   const stats = renderer.stats();
+  const drawnOn = outside ? null : easel.stats().threads; // before the frames the error figures draw
   const measured = spec.error && spec.mode !== 'wireframe' ? await renderer.error() : null;
   const versus = spec.versusWebgl2 && spec.renderer !== 'webgl2' ? await versusWebgl2() : null;
   return {
@@ -174,7 +175,7 @@ export async function measureRow(spec) {
     triangles: stats.trianglesIn,
     mode: spec.mode,
     renderer: spec.renderer,
-    threads: outside ? null : easel.stats().threads,
+    threads: drawnOn,
     medianMs: timing.medianMs,
     p95Ms: timing.p95Ms,
     fps: timing.fps,
