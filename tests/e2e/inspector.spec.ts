@@ -141,6 +141,35 @@ test('yours beside the reference: a student world stage a little off is named as
   expect(pageErrors).toEqual([]);
 });
 
+test('a student view stage that leaves the normals unturned is named first, at a corner normal', async ({
+  page,
+  pageErrors,
+}) => {
+  await openEasel(page);
+  await page.evaluate(() => window.easel.set({ shading: 'gouraud' }));
+  const starter = await page.evaluate(() => window.easel.student.getCode('view'));
+  const turn = '  turnAll(frame.normals, V);\n';
+  expect(starter).toContain(turn);
+  const unturned = starter.replace(turn, '');
+  expect(await page.evaluate((s) => window.easel.student.setCode('view', s), unturned)).toEqual({ ok: true });
+  await page.evaluate(() => window.easel.frame());
+
+  const { width, height } = await page.evaluate(() => window.easel.pixels());
+  const story = await page.evaluate(
+    ([x, y]) => window.easel.inspect(x, y),
+    [Math.floor(width / 2), Math.floor(height / 2)],
+  );
+  expect(story.firstDifference?.stage).toBe('view');
+  expect(story.firstDifference?.path).toMatch(/normal/);
+  expect(story.firstDifference?.yours).not.toEqual(story.firstDifference?.reference);
+
+  await page.keyboard.press('i');
+  const box = (await page.locator('#view').boundingBox())!;
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.locator('.inspector .beside-reference')).toContainText('made by the view stage');
+  expect(pageErrors).toEqual([]);
+});
+
 test('a triangle cut by the near plane: the panel gives each vertex clipping made with its t', async ({
   page,
   pageErrors,

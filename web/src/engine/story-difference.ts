@@ -48,6 +48,45 @@ function pipelineOrder(story: PixelStory): [string, StageName][] {
   ];
 }
 
+// A stage in JavaScript works in double and stores float; the reference's works in
+// float, and composes object, world and view in one matrix. The same point worked out
+// both ways may end a few float steps apart, in the steps of its largest coordinate
+// (a small one loses digits when the large ones cancel), which no student wrote:
+// numbers within a millionth of the largest of their vector (1e-9 near zero) are the
+// same value. Integers (fixed point, edge functions, counts) must be equal: one apart
+// is one subpixel.
+const RELATIVE = 1e-6;
+const ABSOLUTE = 1e-9;
+
+function sameNumber(a: number, b: number, scale: number): boolean {
+  if (Number.isInteger(a) && Number.isInteger(b)) return a === b;
+  return Math.abs(a - b) <= RELATIVE * scale + ABSOLUTE;
+}
+
+const isNumbers = (v: unknown[]): v is number[] => v.every((x) => typeof x === 'number');
+
+/** Whether two of a story's values are the same, numbers to float precision. */
+export function sameValue(a: unknown, b: unknown): boolean {
+  if (typeof a === 'number' && typeof b === 'number') return sameNumber(a, b, Math.max(Math.abs(a), Math.abs(b)));
+  if (Array.isArray(a) && Array.isArray(b)) {
+    if (a.length !== b.length) return false;
+    if (isNumbers(a) && isNumbers(b)) {
+      const scale = Math.max(...a.map(Math.abs), ...b.map(Math.abs));
+      return a.every((x, i) => sameNumber(x, b[i], scale));
+    }
+    return a.every((x, i) => sameValue(x, b[i]));
+  }
+  if (a && b && typeof a === 'object' && typeof b === 'object' && !Array.isArray(a) && !Array.isArray(b)) {
+    const keys = Object.keys(a);
+    const other = b as Record<string, unknown>;
+    return (
+      keys.length === Object.keys(b).length &&
+      keys.every((k) => k in other && sameValue((a as Record<string, unknown>)[k], other[k]))
+    );
+  }
+  return a === b;
+}
+
 function at(story: PixelStory, path: string): unknown {
   return path.split('.').reduce<unknown>((v, key) => (v as Record<string, unknown> | undefined)?.[key], story);
 }
@@ -66,7 +105,7 @@ export function firstDifference(yours: PixelStory, reference: PixelStory, firstS
   for (const [path, stage] of pipelineOrder(yours)) {
     const mine = at(yours, path),
       theirs = at(reference, path);
-    if (JSON.stringify(mine) !== JSON.stringify(theirs)) return { path, stage, yours: mine, reference: theirs };
+    if (!sameValue(mine, theirs)) return { path, stage, yours: mine, reference: theirs };
   }
   return null;
 }
