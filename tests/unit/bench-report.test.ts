@@ -165,12 +165,14 @@ describe('the report', () => {
 
   test('says how many threads the easel rows drew on, and the one-thread row beside them', () => {
     const app = row({ model: 'teapot', triangles: 2256, renderer: 'webgl2-app', fps: 300, threads: null });
-    const many = rows.map((r) => (r.renderer === 'easel:halfspace' ? { ...r, threads: 2 } : r));
+    const many = rows.map((r) =>
+      r.renderer === 'easel:halfspace' && r.mode !== 'wireframe' ? { ...r, threads: 2 } : r,
+    );
     const alone = row({ model: 'teapot', triangles: 2256, renderer: 'easel:halfspace@1', fps: 209, threads: 1 });
     const report = markdownReport({ ...result, rows: [...many, alone, app] });
     const paper = section(report, 'Table 1');
     expect(paper).toContain(
-      'The easel rows are drawn on 2 threads, the render thread and 1 more; `easel:halfspace@1` on the render thread alone.',
+      'The easel rows are drawn on 2 threads, the render thread and 1 more (wireframe on one: lines are drawn on one thread); `easel:halfspace@1` on the render thread alone.',
     );
     expect(paper).toContain(
       '`easel:halfspace@1` is the exact variant with its raster stage on the render thread alone',

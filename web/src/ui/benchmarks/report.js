@@ -168,17 +168,18 @@ ${table(['model', 'webgl2-app fps', ...others], body)}`;
 }
 
 /**
- * How many threads the easel rows drew on, said once.
+ * How many threads the easel rows drew on, said once (lines are drawn on one).
  * @param {Row[]} rows
  */
 function threadsNote(rows) {
   const easel = rows.filter((r) => r.renderer.startsWith('easel:') && r.renderer !== ONE_THREAD);
-  const counts = new Set(easel.map((r) => r.threads));
+  const counts = new Set(easel.filter((r) => r.mode !== 'wireframe').map((r) => r.threads));
   const [n] = counts;
   if (counts.size !== 1 || !n) return '';
   if (n === 1) return ' Every easel row is drawn on one thread, the render thread.';
   const alone = rows.some((r) => r.renderer === ONE_THREAD) ? `; \`${ONE_THREAD}\` on the render thread alone` : '';
-  return ` The easel rows are drawn on ${n} threads, the render thread and ${n - 1} more${alone}.`;
+  const lines = easel.some((r) => r.mode === 'wireframe') ? ' (wireframe on one: lines are drawn on one thread)' : '';
+  return ` The easel rows are drawn on ${n} threads, the render thread and ${n - 1} more${lines}${alone}.`;
 }
 
 /** @param {import('./measure.js').PictureError | null} e */
