@@ -145,7 +145,8 @@ describe('coverage', () => {
 });
 
 describe('clipping and culling', () => {
-  it('reports a triangle cut by the near plane as clipped, with the vertices clipping made', () => {
+  /** One triangle, drawn from z = 5 looking down -z with the near plane 1 unit ahead. */
+  function drawNearCut(positions: number[]): void {
     core.set({
       width: W,
       height: H,
@@ -156,13 +157,14 @@ describe('clipping and culling', () => {
       raster: 'halfspace',
     });
     core.set({ camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 60, near: 1, far: 100 } });
-    // The third corner is 5 units behind the eye.
-    core.loadMesh({
-      positions: new Float32Array([-1, -1, 0, 1, -1, 0, 0, 2, 10]),
-      indices: new Uint32Array([0, 1, 2]),
-    });
+    core.loadMesh({ positions: new Float32Array(positions), indices: new Uint32Array([0, 1, 2]) });
     core.setObjectTransform(0, { translate: [0, 0, 0] });
     core.render();
+  }
+
+  it('reports a triangle cut by the near plane as clipped, with the vertices clipping made', () => {
+    // The third corner is 5 units behind the eye.
+    drawNearCut([-1, -1, 0, 1, -1, 0, 0, 2, 10]);
     // (0, -0.4, 2) lies on the triangle, 3 units from the eye: pixel (31, 39).
     const story = core.inspect(31, 39);
     expect(story.coverage.winner?.triangle).toBe(0);
@@ -181,24 +183,9 @@ describe('clipping and culling', () => {
   });
 
   it('gives each vertex clipping made its two corners, its plane and its t, as worked out by hand', () => {
-    core.set({
-      width: W,
-      height: H,
-      shading: 'gouraud',
-      cull: false,
-      zbuffer: true,
-      debug: 'none',
-      raster: 'halfspace',
-    });
-    core.set({ camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 60, near: 1, far: 100 } });
     // The eye looks down -z from z = 5, so view = world - (0, 0, 5): the corners lie at
     // view z -5, -3 and +5 (behind the eye), and the near plane at view z = -1.
-    core.loadMesh({
-      positions: new Float32Array([-1, -1, 0, 1, -1, 2, 0, 2, 10]),
-      indices: new Uint32Array([0, 1, 2]),
-    });
-    core.setObjectTransform(0, { translate: [0, 0, 0] });
-    core.render();
+    drawNearCut([-1, -1, 0, 1, -1, 2, 0, 2, 10]);
     // A vertex's distance to the near plane in clip space, z + w, is -2f (z + n) / (f - n)
     // for view z (f, n the far and near distances): proportional to -(z + 1), which is
     // 4, 2 and -6 at the corners. Clipping's t is d_in / (d_in - d_out), from the inside
