@@ -74,6 +74,13 @@ describe("a check's picture, inspected", () => {
       expect(corner.object).toHaveLength(3);
       expect(corner.world).toHaveLength(3);
     }
+    // The stream table: the view column is the student's, and the object and world
+    // columns hold every stream the list gives, normals with positions.
+    const table = story.streamTable!;
+    expect(table.student).toEqual(['view']);
+    expect(story.reference!.streamTable!.student).toEqual([]);
+    const normal = table.corners[0].rows.normal;
+    for (const stage of ['object', 'world'] as const) expect(normal[table.columns.indexOf(stage)]).toHaveLength(3);
     // Run again, the checks give the same results: the inspection left nothing behind.
     const again = runner.checkAll(lab);
     expect(again.map((r) => r.detail)).toEqual(results.map((r) => r.detail));

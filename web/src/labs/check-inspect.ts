@@ -11,7 +11,7 @@
 import { STAGES, type StageName } from '../engine/core';
 import type { PixelStory } from '../engine/pixel-story';
 import { firstDifference } from '../engine/story-difference';
-import { withSpaces, type SpacesBeforeView } from '../engine/worker/inspect-frame';
+import { type SpacesBeforeView, type VertexStreams, withSpaces } from '../engine/worker/inspect-frame';
 import type { PixelInCheck } from './check-protocol';
 import { runChecks, type Check, type CheckResult, type LabChecks, type PictureFrames } from './lab-check';
 import { LabRunner, type Edit, type Snapshot } from './lab-runner';
@@ -20,6 +20,7 @@ import { LabRunner, type Edit, type Snapshot } from './lab-runner';
 interface Probe {
   check: Check;
   at: PixelInCheck;
+  students: StageName[]; // the lab's stages, which the student's code runs in its frames
   yours?: PixelStory;
   reference?: PixelStory;
 }
@@ -79,7 +80,7 @@ export class InspectingRunner extends LabRunner {
     if (at.frames.refused) throw new Error(`inspect: ${at.frames.refused}`);
     this.setHide(lab.hide ?? null);
     const start = performance.now();
-    const probe: Probe = { check, at };
+    const probe: Probe = { check, at, students: [...lab.stages] };
     this.probe = probe;
     this.drawn = 0;
     try {
@@ -107,16 +108,19 @@ export class InspectingRunner extends LabRunner {
       throw new Error(
         `inspect: the check '${probe.check.id}' drew a different picture this time (does your stage keep something from one frame to the next?): run the checks again`,
       );
-    const story = withSpaces(this.core.inspect(at.x, at.y), spaces);
+    const story = withSpaces(this.core.inspect(at.x, at.y), spaces, student ? probe.students : []);
     if (student) probe.yours = story;
     else probe.reference = story;
   }
 
-  /** The position stream after the object stage and after the world stage, each in a frame of its own. */
+  /** The vertex streams after the object stage and after the world stage, each in a frame of its own. */
   private spacesBeforeView(student: boolean, edit?: Edit): SpacesBeforeView {
+    const object = super.run(student, 'object', edit),
+      world = super.run(student, 'world', edit);
     return {
-      object: super.run(student, 'object', edit).positions,
-      world: super.run(student, 'world', edit).positions,
+      object: object.positions,
+      world: world.positions,
+      streams: { object: streams(object), world: streams(world) },
     };
   }
 
@@ -128,6 +132,11 @@ export class InspectingRunner extends LabRunner {
       return `the picture is drawn by the '${this.core.raster}' raster; the inspector tells the half-space raster's story`;
     return undefined;
   }
+}
+
+/** A snapshot's vertex streams, by the names the stream table gives them. */
+function streams(s: Snapshot): VertexStreams {
+  return { position: s.positions, normal: s.normals, color: s.colors, uv: s.uvs, tangent: s.tangents };
 }
 
 function samePixels(a: Uint8ClampedArray, b: Uint8ClampedArray): boolean {

@@ -27,6 +27,8 @@ export interface Snapshot {
   positions: Float32Array;
   normals: Float32Array;
   colors: Float32Array;
+  uvs: Float32Array;
+  tangents: Float32Array;
   faceColors: Float32Array;
   visible: Uint32Array;
   indices: Uint32Array;
@@ -181,6 +183,8 @@ export class LabRunner {
       positions: f.positions.slice(),
       normals: f.normals.slice(),
       colors: f.colors.slice(),
+      uvs: f.uvs.slice(),
+      tangents: f.tangents.slice(),
       faceColors: f.faceColors.slice(),
       visible: f.visible.slice(),
       indices: f.indices.slice(),
