@@ -144,24 +144,24 @@ describe('coverage', () => {
   });
 });
 
-describe('clipping and culling', () => {
-  /** One triangle, drawn from z = 5 looking down -z with the near plane 1 unit ahead. */
-  function drawNearCut(positions: number[]): void {
-    core.set({
-      width: W,
-      height: H,
-      shading: 'gouraud',
-      cull: false,
-      zbuffer: true,
-      debug: 'none',
-      raster: 'halfspace',
-    });
-    core.set({ camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 60, near: 1, far: 100 } });
-    core.loadMesh({ positions: new Float32Array(positions), indices: new Uint32Array([0, 1, 2]) });
-    core.setObjectTransform(0, { translate: [0, 0, 0] });
-    core.render();
-  }
+/** One triangle, drawn from z = 5 looking down -z with the near plane 1 unit ahead. */
+function drawNearCut(positions: number[]): void {
+  core.set({
+    width: W,
+    height: H,
+    shading: 'gouraud',
+    cull: false,
+    zbuffer: true,
+    debug: 'none',
+    raster: 'halfspace',
+  });
+  core.set({ camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 60, near: 1, far: 100 } });
+  core.loadMesh({ positions: new Float32Array(positions), indices: new Uint32Array([0, 1, 2]) });
+  core.setObjectTransform(0, { translate: [0, 0, 0] });
+  core.render();
+}
 
+describe('clipping and culling', () => {
   it('reports a triangle cut by the near plane as clipped, with the vertices clipping made', () => {
     // The third corner is 5 units behind the eye.
     drawNearCut([-1, -1, 0, 1, -1, 0, 0, 2, 10]);
@@ -324,22 +324,7 @@ describe('the stream table', () => {
   });
 
   it('has a vertex clipping made only after the screen stage, blended from its corners', () => {
-    core.set({
-      width: W,
-      height: H,
-      shading: 'gouraud',
-      cull: false,
-      zbuffer: true,
-      debug: 'none',
-      raster: 'halfspace',
-    });
-    core.set({ camera: { eye: [0, 0, 5], target: [0, 0, 0], fovY: 60, near: 1, far: 100 } });
-    core.loadMesh({
-      positions: new Float32Array([-1, -1, 0, 1, -1, 2, 0, 2, 10]),
-      indices: new Uint32Array([0, 1, 2]),
-    });
-    core.setObjectTransform(0, { translate: [0, 0, 0] });
-    core.render();
+    drawNearCut([-1, -1, 0, 1, -1, 2, 0, 2, 10]);
     const story = core.inspect(28, 40); // the scene of the clipping test above: vertex 4 is 0 + 0.4 (2 - 0)
     const made = story.streamTable!.corners[2];
     expect(made.vertex).toBe(4);
