@@ -7,7 +7,7 @@ namespace easel {
 
 void stage_object(Frame& f) {
   for (const ObjectRange& o : f.list->objects)
-    transform_object(f, o, o.object, normal_matrix(glm::mat3(o.object)), glm::mat3(o.object));
+    transform_object(f, list_vertices(f), o, o.object, normal_matrix(glm::mat3(o.object)), glm::mat3(o.object));
 }
 
 }  // namespace easel

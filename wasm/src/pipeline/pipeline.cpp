@@ -32,16 +32,19 @@ uint32_t Pipeline::neededStreams() const {
   return s;
 }
 
-// Every vertex stream the stages need, filled from the list before any stage runs
-// (object space; the object stage transforms them in place), so that a stage
-// replaced by the page's own code finds them ready and whole.
+// Every vertex stream the stages need, sized, and filled from the list so that a
+// stage replaced by the page's own code finds them ready and whole. The streams the
+// object stage writes (position, normal, tangent) are filled only when something
+// other than a reference first stage reads them (objectSpace): the object stage and
+// the one model-view pass read the list, and write every entry.
 void Pipeline::fillStreams(uint32_t streams) {
   const size_t V = list_.vertexCount();
   const Shading s = options.shading;
   Frame& f = frame_;
-  copy_stream(f.position, list_.positions, true);
-  copy_stream(f.normal, list_.normals, streams & kNormal);
-  copy_stream(f.tangent, list_.tangents, streams & kTangent);
+  fit_stream(f.position, list_.positions.size(), true);
+  fit_stream(f.normal, list_.normals.size(), (streams & kNormal) && !list_.normals.empty());
+  fit_stream(f.tangent, list_.tangents.size(), (streams & kTangent) && !list_.tangents.empty());
+  listPending_ = true;
   copy_stream(f.uv, list_.uvs, streams & kUV);
   // Model colours are the albedo that the view stage lights in place; without them
   // only per-vertex lighting needs a colour stream (flat lights faces).
@@ -81,6 +84,20 @@ void Pipeline::prepare(uint32_t streams) {
   frame_.threads = 1;
 }
 
+void Pipeline::fillObjectSpace() {
+  if (!listPending_) return;
+  listPending_ = false;
+  Frame& f = frame_;
+  std::copy(list_.positions.begin(), list_.positions.end(), f.position.begin());
+  if (!f.normal.empty()) std::copy(list_.normals.begin(), list_.normals.end(), f.normal.begin());
+  if (!f.tangent.empty()) std::copy(list_.tangents.begin(), list_.tangents.end(), f.tangent.begin());
+}
+
+Frame& Pipeline::frame() {
+  fillObjectSpace();
+  return frame_;
+}
+
 void Pipeline::beginFrame(int target) {
   outside_ = false;
   const uint32_t streams = neededStreams();
@@ -99,6 +116,7 @@ void Pipeline::beginFrame(int target) {
 }
 
 void Pipeline::beginOutsideFrame(int target) {
+  listPending_ = false;  // no stream is filled
   prepare(neededStreams());
   fitted_.depth = DepthMode::Standard;  // the page's renderer tests depth its own way
   outside_ = true;
@@ -114,6 +132,8 @@ void Pipeline::beginOutsideFrame(int target) {
 }
 
 void Pipeline::runStage(Stage stage) {
+  if (stage != Stage::Object) fillObjectSpace();
+  listPending_ = false;  // the object stage reads the list and writes every entry
   switch (stage) {
     case Stage::Object: return stage_object(frame_);
     case Stage::World: return stage_world(frame_);
@@ -130,7 +150,10 @@ void Pipeline::runStage(Stage stage) {
   }
 }
 
-void Pipeline::runModelView() { stage_model_view(frame_); }
+void Pipeline::runModelView() {
+  listPending_ = false;
+  stage_model_view(frame_);
+}
 
 // The memory a scene costs beyond the module's own: the capacity of every stream
 // and buffer, which stays from frame to frame (the streams keep theirs).

@@ -42,7 +42,9 @@ class Pipeline {
   double clearMs() const { return clearMs_; }
   uint32_t* colorBuffer(int target) { return color_[target].data(); }
   const Frame& frame() const { return frame_; }
-  Frame& frame() { return frame_; }
+  // The frame, with the list's object-space vertices in its position, normal and
+  // tangent streams if no stage has written them yet (fillStreams).
+  Frame& frame();
 
   // The streams the active stages read or write, from the options and the scene.
   uint32_t neededStreams() const;
@@ -51,6 +53,7 @@ class Pipeline {
   void prepare(uint32_t streams);
   size_t streamBytes() const;
   void fillStreams(uint32_t streams);
+  void fillObjectSpace();
   void sizeTargets(uint32_t streams);
 
   TriangleList list_;
@@ -60,8 +63,9 @@ class Pipeline {
   Stream<uint16_t> overdraw_;
   FrameStats stats_;
   uint64_t allocationsAtBegin_ = 0;
-  Options fitted_;        // the options with near/far fitted to the scene
-  bool outside_ = false;  // the frame is drawn by the page's own renderer
+  Options fitted_;            // the options with near/far fitted to the scene
+  bool outside_ = false;      // the frame is drawn by the page's own renderer
+  bool listPending_ = false;  // position, normal and tangent still to be filled from the list
   double clearMs_ = 0;
 };
 

@@ -10,7 +10,7 @@ void stage_world(Frame& f);   // object -> world space, each object's world tran
 void stage_view(Frame& f);    // world -> view space; culling, lighting, painter's sort
 void stage_screen(Frame& f);  // projection, clipping, divide, viewport, snapping
 // object, world and view at once, for a frame in which all three run the reference:
-// one model-view transform per object, composed in double.
+// one model-view transform per object, composed in double, from the list.
 void stage_model_view(Frame& f);
 // The raster stage's variants are in pipeline/raster/raster.h.
 

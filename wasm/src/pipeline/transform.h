@@ -65,15 +65,25 @@ glm::mat<3, 3, T> normal_matrix(const glm::mat<3, 3, T>& m) {
   return glm::determinant(m) < 0 ? -cofactor : cofactor;
 }
 
-// One object's vertices [o.firstVertex, + o.vertexCount) of the frame's position,
-// normal and tangent streams, in place: points by m, normals by normals, tangents by
+// Where a transform reads its vertices: the frame's own streams (in place), or the
+// triangle list's, in object space.
+struct VertexSource {
+  const float *position, *normal, *tangent;
+};
+inline VertexSource frame_vertices(const Frame& f) { return {f.position.data(), f.normal.data(), f.tangent.data()}; }
+inline VertexSource list_vertices(const Frame& f) {
+  return {f.list->positions.data(), f.list->normals.data(), f.list->tangents.data()};
+}
+
+// One object's vertices [o.firstVertex, + o.vertexCount) from `in` into the frame's
+// position, normal and tangent streams: points by m, normals by normals, tangents by
 // tangents, in runs on the frame's threads.
-inline void transform_object(Frame& f, const ObjectRange& o, const glm::mat4& m, const glm::mat3& normals,
-                             const glm::mat3& tangents) {
+inline void transform_object(Frame& f, const VertexSource& in, const ObjectRange& o, const glm::mat4& m,
+                             const glm::mat3& normals, const glm::mat3& tangents) {
   Runs(f, o.firstVertex, o.vertexCount).each([&](Run r) {
-    transform_points(f.position.data(), f.position.data(), r.first, r.count, m);
-    if (!f.normal.empty()) transform_directions(f.normal.data(), f.normal.data(), r.first, r.count, normals);
-    if (!f.tangent.empty()) transform_directions(f.tangent.data(), f.tangent.data(), r.first, r.count, tangents);
+    transform_points(in.position, f.position.data(), r.first, r.count, m);
+    if (!f.normal.empty()) transform_directions(in.normal, f.normal.data(), r.first, r.count, normals);
+    if (!f.tangent.empty()) transform_directions(in.tangent, f.tangent.data(), r.first, r.count, tangents);
   });
 }
 

@@ -46,7 +46,10 @@ void cull(Frame& f) {
     for (uint32_t t = r.first; t < r.first + r.count; ++t) {
       const Vec3<float> p0 = load3<float>(p, idx[3 * t]);
       const Vec3<float> normal = face_normal(p0, load3<float>(p, idx[3 * t + 1]), load3<float>(p, idx[3 * t + 2]));
-      if (front_facing(p0, normal, projection)) visible[r.first + n++] = t;
+      // Kept by counting it, not by a branch: which way a face of a dense mesh turns
+      // is a coin toss, and a branch on it is mispredicted half the time.
+      visible[r.first + n] = t;
+      n += front_facing(p0, normal, projection);
     }
     kept[r.index] = n;
   });
@@ -175,7 +178,7 @@ void stage_model_view(Frame& f) {
     m[3] = glm::vec4(glm::vec3(view * (glm::dvec3(placed[3]) - eye)), 1.0f);
     const glm::dmat3 turn = view * glm::dmat3(glm::mat3(o.world));
     const glm::dmat3 object{glm::mat3(o.object)};
-    transform_object(f, o, m, glm::mat3(turn * normal_matrix(object)), glm::mat3(turn * object));
+    transform_object(f, list_vertices(f), o, m, glm::mat3(turn * normal_matrix(object)), glm::mat3(turn * object));
   }
   cull_and_light(f);
 }

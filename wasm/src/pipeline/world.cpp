@@ -10,7 +10,7 @@ namespace easel {
 void stage_world(Frame& f) {
   for (const ObjectRange& o : f.list->objects) {
     const glm::mat3 rotation(o.world);
-    transform_object(f, o, o.world, rotation, rotation);
+    transform_object(f, frame_vertices(f), o, o.world, rotation, rotation);
   }
 }
 

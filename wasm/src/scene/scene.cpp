@@ -1,6 +1,7 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace easel {
@@ -24,6 +25,12 @@ Bounds mesh_bounds(const Mesh& mesh, const glm::mat4& m) {
     b.max = glm::max(b.max, p);
   }
   return b;
+}
+
+// The same mesh under the same transforms, to the bit.
+bool same_placement(const std::vector<SceneObject>& a, const std::vector<SceneObject>& b) {
+  static_assert(sizeof(SceneObject) == sizeof(uint32_t) + 15 * sizeof(float), "no padding to compare");
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(SceneObject)) == 0);
 }
 
 }  // namespace
@@ -59,14 +66,17 @@ bool Scene::hasColors() const {
 }
 
 Bounds Scene::worldBounds() const {
+  if (boundsVersion_ == version && same_placement(objects, boundsPlaced_)) return bounds_;
+  boundsVersion_ = version;
+  boundsPlaced_ = objects;
   Bounds all{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
   for (const SceneObject& o : objects) {
     Bounds b = mesh_bounds(meshes[o.mesh], o.world.matrix() * o.object.matrix());
     all.min = glm::min(all.min, b.min);
     all.max = glm::max(all.max, b.max);
   }
-  if (all.min.x > all.max.x) return Bounds{};
-  return all;
+  bounds_ = all.min.x > all.max.x ? Bounds{} : all;
+  return bounds_;
 }
 
 }  // namespace easel

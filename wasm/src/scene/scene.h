@@ -51,9 +51,17 @@ struct Scene {
 
   // Replaces everything with one object showing `mesh`, centred at the origin.
   void setSingle(Mesh&& mesh);
+  // The box around every object's vertices as placed in the world. A frame with the
+  // near and far planes fitted asks for it; it is worked out again only when the
+  // scene or a placement changed (the camera orbits a still scene).
   Bounds worldBounds() const;
   bool hasColors() const;  // every object's mesh carries vertex colours
   void touch() { ++version; }
+
+ private:
+  mutable Bounds bounds_;
+  mutable uint32_t boundsVersion_ = ~0u;
+  mutable std::vector<SceneObject> boundsPlaced_;  // the objects bounds_ is of
 };
 
 Lights default_lights();
