@@ -2,6 +2,7 @@
 // API's checks, stream planning and the allocation count, on the real module.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EaselCore } from '../../web/src/engine/core';
+import { FRAME_STREAM_NUMBERS } from '../../web/src/engine/worker/stage-frame';
 import { loadModule } from './module';
 
 let core: EaselCore;
@@ -345,6 +346,32 @@ describe('streams', () => {
     core.loadShape('cube');
     core.set({ width: 64, height: 64, shading: 'flat', camera: { eye: [0, 0, 1000], target: [0, 0, 0], fovY: 0.2 } });
     expect(litPixels().lit.size).toBeGreaterThan(100);
+  });
+
+  it('fits them again when an object moves, not to where it was', () => {
+    core.loadShape('cube');
+    core.set({ width: 64, height: 64, shading: 'flat', camera: { eye: [0, 0, 1000], target: [0, 0, 0], fovY: 0.2 } });
+    expect(litPixels().lit.size).toBeGreaterThan(100);
+    // 500 units nearer the eye: in front of the near plane fitted to the cube at the origin.
+    core.setObjectTransform(0, { translate: [0, 0, 500] });
+    expect(litPixels().lit.size).toBeGreaterThan(100);
+    core.setObjectTransform(0, { translate: [0, 0, 0] });
+  });
+
+  it("hands a stage that reads the streams first the list's object-space vertices, after a frame drawn in one pass", () => {
+    core.loadShape('sphere');
+    core.set({ width: 64, height: 48, shading: 'gouraud', camera: { eye: [0, 0, 4], target: [0, 0, 0] } });
+    core.render(); // the one pass: it writes view space into the frame's streams, from the list
+    const m = core.module;
+    const list = (id: number) =>
+      new Float32Array(m.HEAPU8.buffer, m._easel_frame_stream(id), m._easel_frame_stream_length(id)).slice();
+    core.beginFrame(0);
+    const position = core.stream('position'),
+      normal = core.stream('normal');
+    expect(position.length).toBeGreaterThan(0);
+    expect(position).toEqual(list(FRAME_STREAM_NUMBERS.listPosition));
+    expect(normal).toEqual(list(FRAME_STREAM_NUMBERS.listNormal));
+    core.endFrame();
   });
 });
 
