@@ -176,8 +176,8 @@ struct TexturedShader : ShaderBase {
   }
   uint32_t shade(glm::vec3 b, float) const {
     glm::vec3 l = persp.weights(b);
-    glm::vec3 texel = f.texture ? sample(*f.texture, uv.at(l)) : glm::vec3(1.0f);
-    return pack_rgb(xyz_lanes(texel) * light.at(l));
+    const f4 texel = f.texture ? sample_lanes(*f.texture, uv.at(l)) : splat<f4>(1.0f);
+    return pack_rgb(texel * light.at(l));
   }
 };
 
@@ -229,7 +229,8 @@ struct BumpSurface {
         n = glm::normalize(n - kBumpScale * (g.x * t + g.y * handedness * glm::cross(n, t)));
       }
     }
-    return {xyz_lanes(pos.at(l)), xyz_lanes(n), xyz_lanes(f.texture ? sample(*f.texture, st) : f.material.albedo)};
+    return {xyz_lanes(pos.at(l)), xyz_lanes(n),
+            f.texture ? sample_lanes(*f.texture, st) : xyz_lanes(f.material.albedo)};
   }
 };
 using BumpShader = LitPerPixel<BumpSurface>;

@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/simd.h"
 #include "core/texture.h"
 
 namespace easel {
@@ -67,14 +68,28 @@ inline int nearest_index(float u, int n, Wrap wrap) {
   return wrap_index(int(std::floor(wrap_unit(u, wrap) * float(n))), n, wrap);
 }
 
-inline glm::vec3 sample(const Texture& t, glm::vec2 uv) {
+// unpack_rgb with r, g, b in lanes 0 to 2 (alpha in 3): the bytes spread to a lane
+// each by one shuffle, then the same conversion and product, three channels at once.
+inline f4 unpack_lanes(uint32_t c) {
+  using u8x16 = uint8_t __attribute__((vector_size(16)));
+  const u8x16 bytes = u8x16(i4{} + int32_t(c)), zero = {};
+  const u8x16 spread = __builtin_shufflevector(bytes, zero, 0, 16, 16, 16, 1, 16, 16, 16, 2, 16, 16, 16, 3, 16, 16, 16);
+  return float_lanes(i4(spread)) * (1.0f / 255.0f);
+}
+
+// glm::mix(a, b, w) on lanes: a * (1 - w) + b * w, as glm works it out.
+inline f4 mix_lanes(f4 a, f4 b, float w) { return a * splat<f4>(1.0f - w) + b * splat<f4>(w); }
+
+// The texel colour at uv, r g b in lanes 0 to 2: each channel is unpack_rgb's
+// conversion and glm::mix's blends of a glm::vec3, in their order, three at once.
+inline f4 sample_lanes(const Texture& t, glm::vec2 uv) {
   const uint32_t* px = t.texels.data();
   if (t.filter == Filter::Nearest)
-    return unpack_rgb(px[nearest_index(uv.y, t.height, t.wrap) * t.width + nearest_index(uv.x, t.width, t.wrap)]);
-  Footprint q = footprint(uv.x, uv.y, t.width, t.height, t.wrap);
-  glm::vec3 top = glm::mix(unpack_rgb(px[q.y0 * t.width + q.x0]), unpack_rgb(px[q.y0 * t.width + q.x1]), q.fx);
-  glm::vec3 bot = glm::mix(unpack_rgb(px[q.y1 * t.width + q.x0]), unpack_rgb(px[q.y1 * t.width + q.x1]), q.fx);
-  return glm::mix(top, bot, q.fy);
+    return unpack_lanes(px[nearest_index(uv.y, t.height, t.wrap) * t.width + nearest_index(uv.x, t.width, t.wrap)]);
+  const Footprint q = footprint(uv.x, uv.y, t.width, t.height, t.wrap);
+  const f4 top = mix_lanes(unpack_lanes(px[q.y0 * t.width + q.x0]), unpack_lanes(px[q.y0 * t.width + q.x1]), q.fx);
+  const f4 bot = mix_lanes(unpack_lanes(px[q.y1 * t.width + q.x0]), unpack_lanes(px[q.y1 * t.width + q.x1]), q.fx);
+  return mix_lanes(top, bot, q.fy);
 }
 
 // The height map's slope at (u, v), in height units per texel. The map (one float
