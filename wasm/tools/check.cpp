@@ -1023,6 +1023,19 @@ void bad_input() {
         "bad input: recovery", error_text());
   draw("bad input: recovery frame", false);
 
+  // Streams the frame does not need (normals and tangents, flat), grown by the page
+  // before the first stage: that stage transforms what the list holds, no more.
+  CHECK(easel_set_shading(EASEL_SHADING_FLAT) == 0, "bad input: flat", error_text());
+  for (const bool onePass : {false, true}) {
+    g_drawing =
+        std::string("bad input: unneeded streams grown before ") + (onePass ? "the one pass" : "the object stage");
+    CHECK(easel_frame_begin(0) == 0, g_drawing, error_text());
+    for (int id : {EASEL_STREAM_NORMAL, EASEL_STREAM_TANGENT})
+      CHECK(easel_frame_stream_resize(id, 3 * easel_mesh_vertex_count()) != nullptr, g_drawing, error_text());
+    CHECK((onePass ? easel_run_model_view() : easel_run_stage(EASEL_STAGE_OBJECT)) == 0 && easel_frame_end() == 0,
+          g_drawing, error_text());
+  }
+
   // Last, as a crash here ends the run: null data with a count.
   g_drawing = "bad input: easel_set_lights(nullptr, 1)";
   REFUSED(easel_set_lights(nullptr, 1));

@@ -49,9 +49,10 @@ struct Frame {
   const Options* options = nullptr;
   uint32_t streams = 0;  // StreamBit set the active stages need
 
-  // Vertex streams (3 floats per vertex unless noted), filled from the list before
-  // the first stage; object, world and view transform them in place; screen
-  // appends clip vertices.
+  // Vertex streams (3 floats per vertex unless noted), from the list: the object
+  // stage (or the one model-view pass) transforms the list's into them, world and
+  // view transform them in place, screen appends clip vertices. A page's stage that
+  // reads them first finds the list's copied in (Pipeline::frame).
   Stream<float> position;  // object, then world, then view space
   Stream<float> normal;    // unit normals, same spaces     (kNormal)
   Stream<float> color;     // lit r g b per vertex           (kColor, Gouraud/textured)

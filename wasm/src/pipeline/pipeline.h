@@ -41,7 +41,6 @@ class Pipeline {
   // buffers, in ms: the profiler's row of its own, apart from the frame's setup.
   double clearMs() const { return clearMs_; }
   uint32_t* colorBuffer(int target) { return color_[target].data(); }
-  const Frame& frame() const { return frame_; }
   // The frame, with the list's object-space vertices in its position, normal and
   // tangent streams if no stage has written them yet (fillStreams).
   Frame& frame();

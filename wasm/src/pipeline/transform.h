@@ -66,24 +66,29 @@ glm::mat<3, 3, T> normal_matrix(const glm::mat<3, 3, T>& m) {
 }
 
 // Where a transform reads its vertices: the frame's own streams (in place), or the
-// triangle list's, in object space.
+// triangle list's, in object space. Null where the source has no such stream.
 struct VertexSource {
   const float *position, *normal, *tangent;
 };
-inline VertexSource frame_vertices(const Frame& f) { return {f.position.data(), f.normal.data(), f.tangent.data()}; }
+inline const float* data_or_null(const Stream<float>& s) { return s.empty() ? nullptr : s.data(); }
+inline VertexSource frame_vertices(const Frame& f) {
+  return {data_or_null(f.position), data_or_null(f.normal), data_or_null(f.tangent)};
+}
 inline VertexSource list_vertices(const Frame& f) {
-  return {f.list->positions.data(), f.list->normals.data(), f.list->tangents.data()};
+  return {data_or_null(f.list->positions), data_or_null(f.list->normals), data_or_null(f.list->tangents)};
 }
 
 // One object's vertices [o.firstVertex, + o.vertexCount) from `in` into the frame's
 // position, normal and tangent streams: points by m, normals by normals, tangents by
-// tangents, in runs on the frame's threads.
+// tangents, in runs on the frame's threads. A stream the frame has and the source
+// lacks (one the page grew that no stage of the frame needs) is left as it is.
 inline void transform_object(Frame& f, const VertexSource& in, const ObjectRange& o, const glm::mat4& m,
                              const glm::mat3& normals, const glm::mat3& tangents) {
   Runs(f, o.firstVertex, o.vertexCount).each([&](Run r) {
-    transform_points(in.position, f.position.data(), r.first, r.count, m);
-    if (!f.normal.empty()) transform_directions(in.normal, f.normal.data(), r.first, r.count, normals);
-    if (!f.tangent.empty()) transform_directions(in.tangent, f.tangent.data(), r.first, r.count, tangents);
+    if (in.position) transform_points(in.position, f.position.data(), r.first, r.count, m);
+    if (in.normal && !f.normal.empty()) transform_directions(in.normal, f.normal.data(), r.first, r.count, normals);
+    if (in.tangent && !f.tangent.empty())
+      transform_directions(in.tangent, f.tangent.data(), r.first, r.count, tangents);
   });
 }
 
