@@ -363,6 +363,29 @@ void with_shader(const Frame& f, Fn&& fn) {
   }
 }
 
+// One band's triangles with one shader, in draw order; returns the fragments written.
+template <class S, class Draw>
+uint64_t draw_band(const Frame& f, Band band, S& shader, Draw& draw) {
+  const uint32_t* tris = f.drawTris.data();
+  const uint32_t n = uint32_t(f.drawIds.size());
+  uint64_t written = 0;
+  for (uint32_t k = 0; k < n; ++k) written += draw(f, band, shader, tris + 3 * k, f.drawIds[k]);
+  if constexpr (S::kBatched) shader.finish(f.target.color);
+  return written;
+}
+
+// draw_band through a pointer no optimiser can see through, so that each shader's
+// loop stays a function of its own in the WebAssembly module. The module's
+// optimiser inlines a function with one caller whatever its size (noinline does not
+// reach it), and with every shader's loop in one function the engine compiled them
+// worse, and differently whenever any of them changed: Gouraud's raster stage ran
+// 40% slower in Node after a change to the textured shader alone.
+template <class S, class Draw>
+uint64_t draw_band_apart(const Frame& f, Band band, S& shader, Draw& draw) {
+  static uint64_t (*volatile const apart)(const Frame&, Band, S&, Draw&) = draw_band<S, Draw>;
+  return apart(f, band, shader, draw);
+}
+
 // A rasterizer's whole stage: draw(frame, band, shader, vertices, id) for every
 // triangle in draw order, returning the fragments it wrote in the band's rows. With
 // more than one thread, each draws a band of rows with a shader of its own. A pixel
@@ -381,14 +404,7 @@ void draw_triangles(Frame& f, BandCuts& cuts, Draw&& draw) {
   auto part = [&](int i) {
     const double start = now_ms();
     const Band band = cuts.band(i);
-    with_shader(f, [&](auto& shader) {
-      const uint32_t* tris = f.drawTris.data();
-      const uint32_t n = uint32_t(f.drawIds.size());
-      uint64_t w = 0;
-      for (uint32_t k = 0; k < n; ++k) w += draw(f, band, shader, tris + 3 * k, f.drawIds[k]);
-      if constexpr (std::decay_t<decltype(shader)>::kBatched) shader.finish(t.color);
-      written[i] = w;
-    });
+    with_shader(f, [&](auto& shader) { written[i] = draw_band_apart(f, band, shader, draw); });
     ms[i] = now_ms() - start;
   };
   frame_team().run(bands, part);

@@ -127,18 +127,6 @@ __attribute__((noinline)) uint64_t fill4(const Framebuffer& target, S& shader, c
   return written;
 }
 
-// Whether any centre of a box of at most a few centres is covered, the fill's test
-// at each. A triangle of a pixel or less often spans a centre of its box and covers
-// none: the dragon's 871k triangles at 800 x 600 have 190k boxes, 105k of them empty.
-bool covers_a_centre(const Edge* e, int columns, int rows) {
-  for (int64_t dy = 0; dy < rows; ++dy)
-    for (int64_t dx = 0; dx < columns; ++dx)
-      if (((e[0].w + dx * e[0].stepX + dy * e[0].stepY) | (e[1].w + dx * e[1].stepX + dy * e[1].stepY) |
-           (e[2].w + dx * e[2].stepX + dy * e[2].stepY)) >= 0)
-        return true;
-  return false;
-}
-
 template <class S>
 uint64_t draw_triangle(const Frame& f, raster::Band band, S& shader, const uint32_t* v, uint32_t id) {
   const Framebuffer& t = f.target;
@@ -163,10 +151,6 @@ uint64_t draw_triangle(const Frame& f, raster::Band band, S& shader, const uint3
   const bool positive = area > 0;
   Edge e[3];
   raster::make_edges(c, positive, raster::pixel_centre(minX), raster::pixel_centre(minY), e);
-  // Small boxes are tested before the depth plane and the shader are set up, which
-  // cost more than testing four centres.
-  const int columns = maxX - minX + 1, rows = maxY - minY + 1;
-  if (columns * rows <= 4 && !covers_a_centre(e, columns, rows)) return 0;
   const int64_t size = positive ? area : -area;
   Box box{minX, maxX, minY, maxY, 1.0f / float(size), raster::plane_depth(f, v, size)};
   shader.triangle(v, id);
