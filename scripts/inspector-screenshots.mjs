@@ -13,6 +13,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { CHROMIUM } from './chromium.mjs';
+import { drawFloorBehindEye } from './floor-behind-eye.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const urlIndex = process.argv.indexOf('--url');
@@ -89,21 +90,8 @@ try {
   });
   console.log(JSON.stringify(times));
 
-  // Triangles cut by the near plane: a floor that runs on behind the eye.
-  await page.evaluate(() =>
-    window.easel.loadMesh({
-      positions: new Float32Array([-5, 0, 10, 5, 0, 10, 5, 0, -10, -5, 0, -10]),
-      indices: new Uint32Array([0, 1, 2, 0, 2, 3]),
-    }),
-  );
-  await page.evaluate(() =>
-    window.easel.set({
-      shading: 'gouraud',
-      cull: false,
-      camera: { eye: [0.4, 1, 3], target: [0, 0, -2], near: 0.5, far: 50 },
-    }),
-  );
-  await page.evaluate(() => window.easel.frame());
+  // Triangles cut by the near plane.
+  await drawFloorBehindEye(page);
   // Both triangles of the floor reach behind the eye: a pixel near the bottom is on a cut one.
   const story = await page.evaluate(() => window.easel.inspect(400, 480));
   console.log(

@@ -3,6 +3,7 @@
 // picture, window.easel.inspect() tells the same story of the same pixel, the arrow
 // keys move to the next pixel, Esc leaves, and the frame shown never changes.
 import type { Page } from '@playwright/test';
+import { drawFloorBehindEye } from '../../scripts/floor-behind-eye.mjs';
 import { expect, openEasel, openLabs, test } from './fixtures';
 
 test.use({ viewport: { width: 1280, height: 720 } });
@@ -175,23 +176,7 @@ test('a triangle cut by the near plane: the panel gives each vertex clipping mad
   pageErrors,
 }) => {
   await openEasel(page);
-  // A floor that runs on behind the eye.
-  await page.evaluate(() =>
-    window.easel.loadMesh({
-      positions: new Float32Array([-5, 0, 10, 5, 0, 10, 5, 0, -10, -5, 0, -10]),
-      indices: new Uint32Array([0, 1, 2, 0, 2, 3]),
-    }),
-  );
-  await page.evaluate(() =>
-    window.easel.set({
-      shading: 'gouraud',
-      cull: false,
-      width: 800,
-      height: 600,
-      camera: { eye: [0.4, 1, 3], target: [0, 0, -2], near: 0.5, far: 50 },
-    }),
-  );
-  await page.evaluate(() => window.easel.frame());
+  await drawFloorBehindEye(page);
   const story = await page.evaluate(() => window.easel.inspect(400, 480));
   expect(story.clipped).toBe(true);
   const made = story.clipVertices!;

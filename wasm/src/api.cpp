@@ -69,11 +69,6 @@ int fail(std::string message) {
   return -1;
 }
 
-template <class T>
-const T* data_or_null(const std::vector<T>& v) {
-  return v.empty() ? nullptr : v.data();
-}
-
 bool in_frame() { return g_lastStage != -2; }
 
 // Options may change only between frames: a frame's streams are sized for its options.

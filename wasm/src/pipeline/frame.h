@@ -32,6 +32,12 @@ void copy_stream(Stream<T>& to, const Stream<T>& from, bool needed) {
   else Stream<T>().swap(to);
 }
 
+// A stream's first entry, or null when it has none.
+template <class T>
+const T* data_or_null(const std::vector<T>& s) {
+  return s.empty() ? nullptr : s.data();
+}
+
 // Sizes a stream to n entries when a stage needs it, keeping its capacity; frees it
 // when none does, so the heap holds only the streams the scene needs.
 template <class T>

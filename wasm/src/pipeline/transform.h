@@ -70,7 +70,6 @@ glm::mat<3, 3, T> normal_matrix(const glm::mat<3, 3, T>& m) {
 struct VertexSource {
   const float *position, *normal, *tangent;
 };
-inline const float* data_or_null(const Stream<float>& s) { return s.empty() ? nullptr : s.data(); }
 inline VertexSource frame_vertices(const Frame& f) {
   return {data_or_null(f.position), data_or_null(f.normal), data_or_null(f.tangent)};
 }
@@ -85,7 +84,7 @@ inline VertexSource list_vertices(const Frame& f) {
 inline void transform_object(Frame& f, const VertexSource& in, const ObjectRange& o, const glm::mat4& m,
                              const glm::mat3& normals, const glm::mat3& tangents) {
   Runs(f, o.firstVertex, o.vertexCount).each([&](Run r) {
-    if (in.position) transform_points(in.position, f.position.data(), r.first, r.count, m);
+    transform_points(in.position, f.position.data(), r.first, r.count, m);
     if (in.normal && !f.normal.empty()) transform_directions(in.normal, f.normal.data(), r.first, r.count, normals);
     if (in.tangent && !f.tangent.empty())
       transform_directions(in.tangent, f.tangent.data(), r.first, r.count, tangents);
